@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+if(NOT CMAKE_BUILD_TYPE)
+  # Timings and the CI budget assume optimised code; Debug is one -D away.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+deal_ii_initialize_cached_variables()
+project(ljcz LANGUAGES CXX)
+
+foreach(feature MPI P4EST TRILINOS UMFPACK LAPACK)
+  if(NOT DEAL_II_WITH_${feature})
+    message(FATAL_ERROR "ljcz needs deal.II built with ${feature}")
+  endif()
+endforeach()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+# One library with everything reusable: laws register themselves from static
+# objects, so it is shared (a static archive would drop unreferenced plugins).
+file(GLOB_RECURSE LJCZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM LJCZ_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+add_library(ljcz_core SHARED ${LJCZ_SOURCES})
+target_include_directories(ljcz_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(ljcz_core)
+
+add_executable(ljcz source/main.cc)
+target_link_libraries(ljcz ljcz_core)
+deal_ii_setup_target(ljcz)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(benchmarks)
