@@ -19,10 +19,21 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 # One library with everything reusable: laws register themselves from static
 # objects, so it is shared (a static archive would drop unreferenced plugins).
+# MUMPS (Debian's libmumps-dev, the MPI build deal.II's PETSc uses) for its
+# Schur complement, which neither the deal.II nor the Trilinos interface offers.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h PATHS /usr/include NO_DEFAULT_PATH)
+find_library(DMUMPS_LIBRARY NAMES dmumps)
+find_library(MUMPS_COMMON_LIBRARY NAMES mumps_common)
+if(NOT MUMPS_INCLUDE_DIR OR NOT DMUMPS_LIBRARY OR NOT MUMPS_COMMON_LIBRARY)
+  message(FATAL_ERROR "MUMPS not found: install libmumps-dev (scripts/install-dependencies.sh)")
+endif()
+
 file(GLOB_RECURSE LJCZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM LJCZ_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(ljcz_core SHARED ${LJCZ_SOURCES})
 target_include_directories(ljcz_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(ljcz_core PRIVATE ${MUMPS_INCLUDE_DIR})
+target_link_libraries(ljcz_core ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY})
 deal_ii_setup_target(ljcz_core)
 
 add_executable(ljcz source/main.cc)

@@ -67,6 +67,8 @@ namespace ljcz::CohesiveLaws
     e.peak_slip         = tangential.delta0;
     e.cutoff_opening    = normal.delta_c;
     e.cutoff_slip       = tangential.delta_c;
+    e.secant_opening    = e.peak_opening;
+    e.secant_slip       = e.peak_slip;
     this->set_friction(contact.friction_angle, contact.stick_factor * k0);
   }
 

@@ -89,6 +89,15 @@ namespace ljcz::CohesiveLaws
       s.y_peak = bisect([](const double y) { return shear(y).dh; }, 0.1, 3.);
       s.h_max  = shear(s.y_peak).h;
       s.y_cut  = std::sqrt(r_d * r_d - r_e * r_e);
+      // Secant unloading must not return more energy than went in: the rule
+      // starts where Psi - x T / 2 turns non-negative past the peak.
+      const auto normal_excess = [](const double x) { return W(x) - W(0.) - 0.5 * x * g(x); };
+      const auto shear_excess  = [](const double y) {
+        const ShearValues v = shear(y);
+        return v.potential - 0.5 * y * v.h;
+      };
+      s.x_secant = normal_excess(s.x_star) >= 0. ? s.x_star : bisect(normal_excess, s.x_star, s.x_cut);
+      s.y_secant = shear_excess(s.y_peak) >= 0. ? s.y_peak : bisect(shear_excess, s.y_peak, s.y_cut);
       return s;
     }();
     return shape;
@@ -116,6 +125,8 @@ namespace ljcz::CohesiveLaws
     e.peak_slip      = shape.y_peak * e.l;
     e.cutoff_opening = shape.x_cut * e.l;
     e.cutoff_slip    = shape.y_cut * e.l;
+    e.secant_opening = shape.x_secant * e.l;
+    e.secant_slip    = shape.y_secant * e.l;
     e.strength       = e.K * shape.g_star;
     e.tau_max        = e.K_s * shape.h_max;
 
@@ -326,6 +337,7 @@ namespace ljcz::CohesiveLaws
             {"tau_max", e.tau_max},
             {"shear_peak_slip", e.peak_slip},
             {"cutoff_slip", e.cutoff_slip},
+            {"secant_unloading_slip", e.secant_slip},
             {"peak_traction", e.strength},
             {"mode_II_fracture_energy", G_II},
             {"compression_cap_opening", e.dn_cap},

@@ -35,6 +35,9 @@ namespace ljcz::CohesiveLaws
     double peak_slip      = 0.;
     double cutoff_opening = 0.;
     double cutoff_slip    = 0.;
+    /// A linear rise stores exactly the secant triangle: the secant rule starts at the peak.
+    double secant_opening = 0.;
+    double secant_slip    = 0.;
 
     Branch
     tension(const double dn) const

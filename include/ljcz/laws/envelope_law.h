@@ -94,10 +94,10 @@ namespace ljcz::CohesiveLaws
   inline Branch
   EnvelopeLaw<dim, Envelope>::opening_branch(const double dn, const double kappa) const
   {
-    if (dn >= kappa || kappa <= envelope.peak_opening)
+    if (dn >= kappa || kappa <= envelope.secant_opening)
       {
         Branch on_curve = envelope.tension(dn);
-        if (dn > envelope.peak_opening)
+        if (dn > envelope.secant_opening)
           on_curve.energy = 0.5 * dn * on_curve.traction;
         return on_curve;
       }
@@ -110,11 +110,11 @@ namespace ljcz::CohesiveLaws
   inline Branch
   EnvelopeLaw<dim, Envelope>::slip_branch(const double s, const double kappa, double &secant) const
   {
-    if (s >= kappa || kappa <= envelope.peak_slip)
+    if (s >= kappa || kappa <= envelope.secant_slip)
       {
         Branch on_curve = envelope.shear(s);
         secant          = envelope.shear_secant(s);
-        if (s > envelope.peak_slip)
+        if (s > envelope.secant_slip)
           on_curve.energy = 0.5 * s * on_curve.traction;
         return on_curve;
       }
@@ -128,12 +128,12 @@ namespace ljcz::CohesiveLaws
   EnvelopeLaw<dim, Envelope>::dissipation(const double kappa_n, const double kappa_s) const
   {
     double d = 0.;
-    if (kappa_n > envelope.peak_opening)
+    if (kappa_n > envelope.secant_opening)
       {
         const Branch peak = envelope.tension(kappa_n);
         d += peak.energy - 0.5 * kappa_n * peak.traction;
       }
-    if (kappa_s > envelope.peak_slip)
+    if (kappa_s > envelope.secant_slip)
       {
         const Branch peak = envelope.shear(kappa_s);
         d += peak.energy - 0.5 * kappa_s * peak.traction;

@@ -19,6 +19,9 @@ namespace ljcz::CohesiveLaws
     double h_max;
     /// Shear cut-off y_c = sqrt(r_d^2 - r_e^2).
     double y_cut;
+    /// Where the secant rule starts: max(peak, first point past it with Psi = x T / 2).
+    double x_secant;
+    double y_secant;
 
     static const LennardJonesShape &
     get();
@@ -49,6 +52,9 @@ namespace ljcz::CohesiveLaws
     double cutoff_slip    = 0.;
     double strength       = 0.;
     double tau_max        = 0.;
+    /// Unloading follows the secant once the maximum exceeds these (see EnvelopeLaw).
+    double secant_opening = 0.;
+    double secant_slip    = 0.;
 
     /// Compression follows the LJ curve down to dn_cap, where its slope reaches k_cap.
     double dn_cap = 0.;

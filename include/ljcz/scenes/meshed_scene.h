@@ -1,0 +1,93 @@
+#ifndef ljcz_scenes_meshed_scene_h
+#define ljcz_scenes_meshed_scene_h
+
+#include <ljcz/base/json_writer.h>
+#include <ljcz/laws/cohesive_law.h>
+#include <ljcz/solver/dg_model.h>
+#include <ljcz/solver/quasi_static_solver.h>
+#include <ljcz/solver/solver_parameters.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ljcz::Scenes
+{
+  /// The entries every meshed scene shares (material, law, discretisation, solvers, output).
+  struct MeshedSceneParameters
+  {
+    unsigned int            dimension = 2;
+    std::string             output_directory;
+    unsigned int            output_interval = 0;
+    ElasticMaterial         material;
+    DiscretizationParameters discretization;
+    NewtonParameters        newton;
+    LinearSolverParameters  linear_solver;
+    PathFollowingParameters path_following;
+
+    /// Declare them; the increments' defaults are the scene's.
+    static void
+    declare_parameters(dealii::ParameterHandler &prm,
+                       const std::string        &initial_increment,
+                       const std::string        &maximum_increment);
+
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /// What a scene reads off a finished run to compute its figures.
+  template <int dim>
+  struct RunResults
+  {
+    const DGModel<dim> &model;
+    double              peak_force;
+    double              displacement_at_peak;
+    StateFigures        final_state;
+    double              thickness;
+  };
+
+  /**
+   * Runs a meshed scene: the scene builds the mesh in model().triangulation(),
+   * then run() sets up the DG model, picks the linear-solver strategy, drives
+   * the stages and writes summary.json with the scene's figures.
+   */
+  template <int dim>
+  class MeshedRun
+  {
+  public:
+    MeshedRun(const MeshedSceneParameters &parameters, dealii::ParameterHandler &prm);
+
+    DGModel<dim> &
+    model();
+
+    const CohesiveLaws::CohesiveLaw<dim> &
+    law() const;
+
+    /// False when the run stopped early; summary.json records why either way.
+    bool
+    run(const std::string                                          &scene,
+        const ModelDescription<dim>                                &description,
+        const std::vector<LoadStage>                               &stages,
+        const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
+
+  private:
+    template <class System>
+    bool
+    drive(System                                                     &system,
+          const std::string                                          &scene,
+          const std::vector<LoadStage>                               &stages,
+          const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
+
+    /// Started when the scene is set up: wall_seconds count from here.
+    dealii::Timer                                         clock;
+    MeshedSceneParameters                                 parameters;
+    std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> cohesive_law;
+    std::unique_ptr<DGModel<dim>>                         dg;
+  };
+} // namespace ljcz::Scenes
+
+#endif

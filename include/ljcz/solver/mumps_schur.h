@@ -1,0 +1,55 @@
+#ifndef ljcz_solver_mumps_schur_h
+#define ljcz_solver_mumps_schur_h
+
+#include <mpi.h>
+
+#include <memory>
+#include <vector>
+
+namespace ljcz
+{
+  /**
+   * MUMPS's Schur complement (ICNTL(19)): one factorisation of a sparse matrix
+   * whose last eliminated variables are a chosen set s gives the dense
+   * S = A_ss - A_si A_ii^-1 A_is at about the cost of factorising A_ii, far
+   * cheaper than one solve per Schur variable. Matrix and Schur complement are
+   * centralised on rank 0; the factorisation runs on every rank of the
+   * communicator. All calls are collective.
+   */
+  class MumpsSchur
+  {
+  public:
+    explicit MumpsSchur(MPI_Comm communicator);
+    ~MumpsSchur();
+
+    MumpsSchur(const MumpsSchur &) = delete;
+    MumpsSchur &
+    operator=(const MumpsSchur &) = delete;
+
+    /**
+     * Factorise the n x n matrix given on rank 0 as 0-based (row, column, value)
+     * triplets (duplicates are summed) with the Schur variables `schur` (0-based).
+     * Returns on rank 0 the Schur complement, row-major, size schur.size()^2.
+     */
+    std::vector<double>
+    factorize(unsigned int                     n,
+              const std::vector<int>          &rows,
+              const std::vector<int>          &columns,
+              const std::vector<double>       &values,
+              const std::vector<int>          &schur);
+
+    /// Solve A_ii x_i = b_i with the Schur variables held at zero; rhs of size n on rank 0, in place.
+    void
+    solve_interior(std::vector<double> &rhs);
+
+  private:
+    struct Data;
+    void
+    run(int job);
+
+    MPI_Comm              communicator;
+    std::unique_ptr<Data> data;
+  };
+} // namespace ljcz
+
+#endif

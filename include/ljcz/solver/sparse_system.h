@@ -1,0 +1,100 @@
+#ifndef ljcz_solver_sparse_system_h
+#define ljcz_solver_sparse_system_h
+
+#include <ljcz/solver/dg_model.h>
+
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ljcz
+{
+  /**
+   * The equilibrium equations on every dof, R(x, lambda) = f_int(u) - sum_k lambda_k f_k,
+   * with u = x + sum_k lambda_k g_k: x carries the free dofs (zero where prescribed),
+   * g_k the prescribed values per unit load factor. The tangent is the bulk
+   * matrix plus the cohesive faces, rows of prescribed dofs replaced by the
+   * identity, factorised by a sparse direct solver (Amesos, serial or MPI).
+   * This is the strategy for any number of cohesive faces.
+   */
+  template <int dim>
+  class SparseSystem
+  {
+  public:
+    using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+    SparseSystem(DGModel<dim> &model, const std::string &amesos_solver = "Amesos_Mumps");
+
+    void
+    initialize_vector(VectorType &vector) const;
+
+    /// Evaluate the residual (and conjugate forces, energies) at (x, loads); with the
+    /// tangent also assemble and factorise it and compute the load derivatives.
+    void
+    evaluate(const VectorType &x, const std::vector<double> &loads, bool with_tangent);
+
+    /// R on the free dofs (zero on prescribed ones), at the last evaluation.
+    const VectorType &
+    residual() const;
+
+    /// dR/dlambda_k on the free dofs, at the last tangent evaluation.
+    const VectorType &
+    load_derivative(unsigned int load) const;
+
+    /// Solve with the last factorised tangent.
+    void
+    solve(const VectorType &rhs, VectorType &solution);
+
+    /// For a displacement load, the work-conjugate reaction g_k . f_int (N per m of load
+    /// factor); for a traction load, the work-conjugate displacement f_k . u.
+    double
+    conjugate(unsigned int load) const;
+
+    /// Scale of the forces in equilibrium, for relative residuals: the norm of the
+    /// reactions conjugate to the displacement loads plus the applied tractions.
+    double
+    force_scale() const;
+
+    /// The smallest residual the arithmetic resolves at the last evaluation:
+    /// the bulk forces are sums of terms up to |K| |u|, which cancel in equilibrium.
+    double
+    roundoff_floor() const;
+
+    /// 0.5 u . K_bulk u at the last evaluation.
+    double
+    elastic_energy() const;
+
+    /// The full displacement at the last evaluation, with ghost entries.
+    const VectorType &
+    displacement() const;
+
+    DGModel<dim> &
+    model();
+
+    /// The last assembled tangent (rows of prescribed dofs are the identity).
+    const dealii::TrilinosWrappers::SparseMatrix &
+    tangent_matrix() const;
+
+  private:
+    DGModel<dim> &dg;
+    std::string   solver_name;
+
+    VectorType u, u_ghosted, cohesive_force, internal_force, r;
+    std::vector<VectorType> q;
+    std::vector<double>     conjugates;
+    double                  scale  = 0.;
+    double                  energy = 0.;
+    double                  bulk_norm = 0.;
+    double                  floor     = 0.;
+
+    std::vector<dealii::types::global_dof_index> prescribed_rows;
+    dealii::TrilinosWrappers::SparseMatrix       tangent;
+    dealii::SolverControl                        control;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct;
+  };
+} // namespace ljcz
+
+#endif

@@ -1,0 +1,213 @@
+#include <ljcz/base/parameter_checks.h>
+#include <ljcz/scenes/mode_I_tension.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+
+#include <fstream>
+
+namespace ljcz::Scenes
+{
+  namespace
+  {
+    /// Paper (Lin et al. 2021, 4.2.1): peak 102.0 kN over the 0.1 m wide interface.
+    constexpr double paper_peak_traction = 1.02e6;
+    /// Paper: energy of one spring of 5e-4 m^2 at separation.
+    constexpr double paper_spring_area   = 5e-4;
+    constexpr double paper_spring_energy = 0.05;
+  } // namespace
+
+  void
+  ModeITension::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii;
+    MeshedSceneParameters::declare_parameters(prm, "1e-6", "2e-5");
+    prm.enter_subsection("Geometry");
+    prm.declare_entry("Width", "0.1", Patterns::Double(0.), "Block width (x) [m]; range > 0.");
+    prm.declare_entry("Height", "0.2", Patterns::Double(0.), "Block height (y), grip to grip [m]; range > 0.");
+    prm.declare_entry("Thickness",
+                      "1",
+                      Patterns::Double(),
+                      "Out-of-plane thickness in 2D, depth (z) in 3D [m]; range > 0.");
+    prm.declare_entry("Interface height",
+                      "0.1",
+                      Patterns::Double(),
+                      "y of the cohesive interface [m]; range (0, Height), on a mesh line.");
+    prm.declare_entry("Cells along width", "10", Patterns::Integer(1), "Cells in x [-]; range >= 1.");
+    prm.declare_entry("Cells along height", "20", Patterns::Integer(1), "Cells in y [-]; range >= 1.");
+    prm.declare_entry("Cells along thickness",
+                      "1",
+                      Patterns::Integer(1),
+                      "Cells in z, 3D only [-]; range >= 1.");
+    prm.declare_entry("Mesh file",
+                      "",
+                      Patterns::Anything(),
+                      "A gmsh .msh file of the block instead of the generated mesh; its bottom "
+                      "(y = min) and top (y = max) faces become the grips. Empty = generate.");
+    prm.declare_entry("Maximum elongation",
+                      "0.01",
+                      Patterns::Double(0.),
+                      "Safety stop: the run ends at this grip elongation even without complete "
+                      "separation [m]; range > 0.");
+    prm.leave_subsection();
+  }
+
+
+  ModeITension::ModeITension(dealii::ParameterHandler &prm)
+  {
+    common.parse_parameters(prm);
+    prm.enter_subsection("Geometry");
+    width              = prm.get_double("Width");
+    height             = prm.get_double("Height");
+    thickness          = prm.get_double("Thickness");
+    interface_height   = prm.get_double("Interface height");
+    cells_x            = prm.get_integer("Cells along width");
+    cells_y            = prm.get_integer("Cells along height");
+    cells_z            = prm.get_integer("Cells along thickness");
+    mesh_file          = prm.get("Mesh file");
+    maximum_elongation = prm.get_double("Maximum elongation");
+    prm.leave_subsection();
+
+    check_entry(width > 0., "Geometry/Width", width, "> 0 (m)");
+    check_entry(height > 0., "Geometry/Height", height, "> 0 (m)");
+    check_entry(thickness > 0., "Geometry/Thickness", thickness, "> 0 (m)");
+    check_entry(interface_height > 0. && interface_height < height,
+                "Geometry/Interface height",
+                interface_height,
+                "a value strictly between 0 and Height (the interface must cross the body)");
+    check_entry(maximum_elongation > 0., "Geometry/Maximum elongation", maximum_elongation, "> 0 (m)");
+    if (mesh_file.empty())
+      {
+        const double rows = interface_height / height * cells_y;
+        check_entry(std::abs(rows - std::round(rows)) < 1e-9 * cells_y,
+                    "Geometry/Interface height",
+                    interface_height,
+                    "a mesh line: Interface height / Height * Cells along height must be an integer");
+      }
+    else
+      check_entry(std::ifstream(mesh_file).good(),
+                  "Geometry/Mesh file",
+                  mesh_file,
+                  "a readable gmsh file");
+
+    prm.enter_subsection("Cohesive law");
+    const std::string law_section = prm.get("Model") == "bilinear" ? "Bilinear" : "Lennard-Jones";
+    prm.enter_subsection(law_section);
+    input_strength = prm.get_double("Tensile strength");
+    input_energy   = prm.get_double("Mode I fracture energy");
+    prm.leave_subsection();
+    prm.leave_subsection();
+
+    if (common.dimension == 2)
+      runner_2d = std::make_unique<MeshedRun<2>>(common, prm);
+    else
+      runner_3d = std::make_unique<MeshedRun<3>>(common, prm);
+  }
+
+
+  bool
+  ModeITension::run()
+  {
+    return runner_2d ? run_in(*runner_2d) : run_in(*runner_3d);
+  }
+
+
+  template <int dim>
+  bool
+  ModeITension::run_in(MeshedRun<dim> &runner)
+  {
+    auto &mesh = runner.model().triangulation();
+    if (mesh_file.empty())
+      {
+        std::vector<unsigned int> repetitions = {cells_x, cells_y};
+        dealii::Point<dim>        corner;
+        corner[0] = width;
+        corner[1] = height;
+        if (dim == 3)
+          {
+            repetitions.push_back(cells_z);
+            corner[2] = thickness;
+          }
+        dealii::GridGenerator::subdivided_hyper_rectangle(mesh, repetitions, dealii::Point<dim>(), corner);
+      }
+    else
+      {
+        dealii::GridIn<dim> reader(mesh);
+        std::ifstream       file(mesh_file);
+        reader.read_msh(file);
+      }
+    // Grips by position, so that any mesh of the block works.
+    const double tolerance = 1e-9 * height;
+    for (const auto &cell : mesh.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->at_boundary(f))
+          {
+            const double y = cell->face(f)->center()[1];
+            cell->face(f)->set_boundary_id(y < tolerance ? 2 : y > height - tolerance ? 3 : 0);
+          }
+
+    ModelDescription<dim> description;
+    description.thickness   = thickness;
+    description.is_cohesive = [this, tolerance](const auto &cell, const unsigned int f) {
+      return std::abs(cell->face(f)->center()[1] - interface_height) < tolerance;
+    };
+    DirichletCondition<dim> bottom, top;
+    bottom.boundary_id = 2;
+    top.boundary_id    = 3;
+    bottom.components.fill(true);
+    top.components.fill(true);
+    top.displacement[1] = 1.;
+    description.dirichlet = {bottom, top};
+
+    LoadStage tension;
+    tension.name   = "tension";
+    tension.target = maximum_elongation;
+
+    const auto figures = [this](const RunResults<dim> &results, JsonObject &json) {
+      const CohesiveInterface<dim> &interface = results.model.interface();
+      const MPI_Comm                comm      = results.model.communicator();
+      const double area        = interface.totals(comm).area * results.thickness;
+      const double peak_stress = results.peak_force / area;
+      json.add_figure("peak_traction", peak_stress, "Pa", input_strength, "tensile strength (theory)");
+      json.add_figure("peak_traction_vs_paper", peak_stress, "Pa", paper_peak_traction, "paper (CDEM)");
+      json.add_figure("dissipation_cohesive",
+                      results.final_state.dissipation_cohesive,
+                      "J",
+                      input_energy * area,
+                      "G_I x interface area (theory)");
+
+      // The paper's "middle spring": the cohesive point nearest the centre of the interface.
+      dealii::Point<dim> centre;
+      centre[0] = 0.5 * width;
+      centre[1] = interface_height;
+      if (dim == 3)
+        centre[dim - 1] = 0.5 * thickness;
+      double nearest = std::numeric_limits<double>::max();
+      for (const auto &x : interface.point_locations())
+        nearest = std::min(nearest, x.distance(centre));
+      nearest = dealii::Utilities::MPI::min(nearest, comm);
+      double sum = 0., count = 0.;
+      for (unsigned int p = 0; p < interface.n_points(); ++p)
+        if (interface.point_locations()[p].distance(centre) <= nearest * (1. + 1e-9) + 1e-15)
+          {
+            sum += interface.trial_histories()[p].dissipation_cohesive;
+            count += 1.;
+          }
+      const double per_area = dealii::Utilities::MPI::sum(sum, comm) /
+                              std::max(1., dealii::Utilities::MPI::sum(count, comm));
+      json.add_figure("spring_dissipation",
+                      per_area * paper_spring_area,
+                      "J",
+                      paper_spring_energy,
+                      "paper: middle spring of 5e-4 m^2");
+      json.add_figure("displacement_at_peak", results.displacement_at_peak, "m");
+      json.add_figure("crack_ratio", results.final_state.crack_ratio, "-");
+    };
+    return runner.run("mode I tension", description, {tension}, figures);
+  }
+
+  LJCZ_REGISTER_SCENE(ModeITension,
+                      "mode I tension",
+                      "block pulled apart across one cohesive interface (paper 4.2.1)")
+} // namespace ljcz::Scenes

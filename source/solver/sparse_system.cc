@@ -1,0 +1,190 @@
+#include <ljcz/solver/sparse_system.h>
+
+#include <limits>
+
+namespace ljcz
+{
+  template <int dim>
+  SparseSystem<dim>::SparseSystem(DGModel<dim> &model, const std::string &amesos_solver)
+    : dg(model)
+    , solver_name(amesos_solver)
+  {
+    dg.initialize_vector(u);
+    dg.initialize_vector(u_ghosted, true);
+    dg.initialize_vector(internal_force);
+    dg.initialize_vector(r);
+    // Writable ghost entries: cohesive faces on a partition boundary add into the neighbour's dofs.
+    cohesive_force.reinit(dg.locally_owned_dofs(),
+                          dg.locally_relevant_dofs(),
+                          dg.communicator(),
+                          true);
+    const unsigned int n_loads = dg.description().n_loads;
+    q.resize(n_loads);
+    for (auto &vector : q)
+      dg.initialize_vector(vector);
+    conjugates.assign(n_loads, 0.);
+    for (const ConstrainedDof &dof : dg.constrained_dofs())
+      prescribed_rows.push_back(dof.index);
+    tangent.reinit(dg.bulk_matrix());
+    bulk_norm = dg.bulk_matrix().linfty_norm();
+  }
+
+
+  template <int dim>
+  void
+  SparseSystem<dim>::initialize_vector(VectorType &vector) const
+  {
+    dg.initialize_vector(vector);
+  }
+
+
+  template <int dim>
+  void
+  SparseSystem<dim>::evaluate(const VectorType          &x,
+                              const std::vector<double> &loads,
+                              const bool                 with_tangent)
+  {
+    const unsigned int n_loads = loads.size();
+    u                          = x;
+    for (unsigned int k = 0; k < n_loads; ++k)
+      if (dg.is_displacement_load(k))
+        u.add(loads[k], dg.lift(k));
+    u_ghosted = u;
+    floor     = 100. * std::numeric_limits<double>::epsilon() * bulk_norm * u.linfty_norm();
+
+    if (with_tangent)
+      tangent.copy_from(dg.bulk_matrix());
+    cohesive_force = 0.;
+    dg.interface().evaluate([this](const dealii::types::global_dof_index i) { return u_ghosted(i); },
+                            with_tangent,
+                            [&](const unsigned int face,
+                                const dealii::Vector<double>     &local_residual,
+                                const dealii::FullMatrix<double> &local_tangent) {
+                              const auto &dofs = dg.interface().dofs_of_face(face);
+                              cohesive_force.add(dofs, local_residual);
+                              if (with_tangent)
+                                tangent.add(dofs, local_tangent);
+                            });
+    cohesive_force.compress(dealii::VectorOperation::add);
+
+    dg.bulk_matrix().vmult(internal_force, u);
+    energy = 0.5 * (u * internal_force);
+    internal_force += cohesive_force;
+
+    r = internal_force;
+    double external = 0.;
+    scale           = 0.;
+    for (unsigned int k = 0; k < n_loads; ++k)
+      if (dg.is_displacement_load(k))
+        {
+          conjugates[k] = dg.lift(k) * internal_force;
+          scale += conjugates[k] * conjugates[k];
+        }
+      else
+        {
+          r.add(-loads[k], dg.traction_load(k));
+          conjugates[k] = dg.traction_load(k) * u;
+          external += std::abs(loads[k]) * dg.traction_load(k).l2_norm();
+        }
+    for (const ConstrainedDof &dof : dg.constrained_dofs())
+      r[dof.index] = 0.;
+    r.compress(dealii::VectorOperation::insert);
+    scale = std::sqrt(scale) + external;
+
+    if (with_tangent)
+      {
+        tangent.compress(dealii::VectorOperation::add);
+        for (unsigned int k = 0; k < n_loads; ++k)
+          {
+            if (dg.is_displacement_load(k))
+              tangent.vmult(q[k], dg.lift(k));
+            else
+              {
+                q[k] = dg.traction_load(k);
+                q[k] *= -1.;
+              }
+            for (const ConstrainedDof &dof : dg.constrained_dofs())
+              q[k][dof.index] = 0.;
+            q[k].compress(dealii::VectorOperation::insert);
+          }
+        tangent.clear_rows(prescribed_rows, 1.);
+        direct = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
+          control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, solver_name));
+        direct->initialize(tangent);
+      }
+  }
+
+
+  template <int dim>
+  const typename SparseSystem<dim>::VectorType &
+  SparseSystem<dim>::residual() const
+  {
+    return r;
+  }
+
+  template <int dim>
+  const typename SparseSystem<dim>::VectorType &
+  SparseSystem<dim>::load_derivative(const unsigned int load) const
+  {
+    return q[load];
+  }
+
+  template <int dim>
+  void
+  SparseSystem<dim>::solve(const VectorType &rhs, VectorType &solution)
+  {
+    direct->solve(solution, rhs);
+  }
+
+  template <int dim>
+  double
+  SparseSystem<dim>::conjugate(const unsigned int load) const
+  {
+    return conjugates[load];
+  }
+
+  template <int dim>
+  double
+  SparseSystem<dim>::force_scale() const
+  {
+    return scale;
+  }
+
+  template <int dim>
+  double
+  SparseSystem<dim>::roundoff_floor() const
+  {
+    return floor;
+  }
+
+  template <int dim>
+  double
+  SparseSystem<dim>::elastic_energy() const
+  {
+    return energy;
+  }
+
+  template <int dim>
+  const typename SparseSystem<dim>::VectorType &
+  SparseSystem<dim>::displacement() const
+  {
+    return u_ghosted;
+  }
+
+  template <int dim>
+  DGModel<dim> &
+  SparseSystem<dim>::model()
+  {
+    return dg;
+  }
+
+  template <int dim>
+  const dealii::TrilinosWrappers::SparseMatrix &
+  SparseSystem<dim>::tangent_matrix() const
+  {
+    return tangent;
+  }
+
+  template class SparseSystem<2>;
+  template class SparseSystem<3>;
+} // namespace ljcz

@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""Bad inputs stop ljcz before any work (outputs.md, "Errors"; lj-cohesive-law.md section 10).
+
+Usage: bad_inputs.py <path to the ljcz executable>
+
+For every case a small prm file is written into a temporary directory and run. Expected:
+exit code != 0; stderr is exactly one line that names the entry and contains the offending
+value; the output directory named in the prm was not created. One good case must run
+(exit 0) and write law.csv and summary.json. Python 3 standard library only.
+"""
+
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
+
+
+def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="", scene=True):
+    """A material-point prm: `lj` entries go into subsection Lennard-Jones."""
+    lines = []
+    if scene:
+        lines.append("set Scene = material point")
+    lines.append("set Output directory = " + output)
+    lines.append(extra)
+    lines.append("subsection Cohesive law")
+    lines.append("  set Model = " + model)
+    lines.append("  subsection Lennard-Jones")
+    for key, value in (lj or {}).items():
+        lines.append("    set %s = %s" % (key, value))
+    lines.append("  end")
+    lines.append("end")
+    lines.append("subsection Material point")
+    lines.append("  set Path = " + path)
+    lines.append("  set Substeps = 10")
+    lines.append("end")
+    return "\n".join(lines) + "\n"
+
+
+def contains_value(line, value):
+    """The value as written, or (for numbers) a number token in the line equal to it."""
+    try:
+        number = float(value)
+    except ValueError:
+        return value in line
+    return any(float(token) == number for token in NUMBER.findall(line))
+
+
+def run(ljcz, argument, cwd):
+    return subprocess.run([ljcz, argument], cwd=cwd, capture_output=True, text=True, timeout=120)
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__)
+        return 2
+    ljcz = os.path.abspath(sys.argv[1])
+    failures = []
+
+    # (case, prm keyword arguments, entry names the line must contain, offending value)
+    # For an unknown entry the offending value is the entry name itself (a name has no valid value).
+    cases = [
+        ("sigma_t = 0", dict(lj={"Tensile strength": "0"}), ["Tensile strength"], "0"),
+        ("sigma_t = -1", dict(lj={"Tensile strength": "-1"}), ["Tensile strength"], "-1"),
+        ("G_I = 0", dict(lj={"Mode I fracture energy": "0"}), ["Mode I fracture energy"], "0"),
+        ("G_I = -100", dict(lj={"Mode I fracture energy": "-100"}), ["Mode I fracture energy"], "-100"),
+        ("G_II = 0", dict(lj={"Mode II fracture energy": "0"}), ["Mode II fracture energy"], "0"),
+        ("G_II = -1000", dict(lj={"Mode II fracture energy": "-1000"}), ["Mode II fracture energy"], "-1000"),
+        ("G_II and Shear strength",
+         dict(lj={"Mode II fracture energy": "1000", "Shear strength": "500000"}),
+         ["Shear strength", "Mode II fracture energy"], "500000"),
+        ("unknown law (Model = linear)", dict(model="linear"), ["Model"], "linear"),
+        ("Friction angle = 90", dict(lj={"Friction angle": "90"}), ["Friction angle"], "90"),
+        ("Friction angle = 95", dict(lj={"Friction angle": "95"}), ["Friction angle"], "95"),
+        ("Path, odd number of values", dict(path="0,0; 1e-4"), ["Path"], "0,0; 1e-4"),
+        ("Path, letters", dict(path="0,0; 1e-4,abc"), ["Path"], "0,0; 1e-4,abc"),
+        ("Path, a single point", dict(path="0,0"), ["Path"], "0,0"),
+        ("unknown entry", dict(extra="set Bogus entry = 7"), ["Bogus entry"], "Bogus entry"),
+        ("unknown entry in a subsection (typo)",
+         dict(lj={"Tensile strenght": "1e6"}), ["Tensile strenght"], "Tensile strenght"),
+        ("Scene not set", dict(scene=False), ["Scene"], "not set"),
+    ]
+
+    with tempfile.TemporaryDirectory(prefix="ljcz-bad-inputs-") as tmp:
+        for number, (name, arguments, entries, value) in enumerate(cases):
+            output = os.path.join(tmp, "out-%02d" % number)
+            prm = os.path.join(tmp, "case-%02d.prm" % number)
+            with open(prm, "w") as handle:
+                handle.write(make_prm(output, **arguments))
+            result = run(ljcz, prm, tmp)
+            lines = result.stderr.splitlines()
+            problems = []
+            if result.returncode == 0:
+                problems.append("exit code 0")
+            if len(lines) != 1:
+                problems.append("stderr has %d lines, expected 1" % len(lines))
+            line = result.stderr.strip()
+            for entry in entries:
+                if entry not in line:
+                    problems.append("entry name '%s' missing" % entry)
+            if not contains_value(line, value):
+                problems.append("offending value '%s' missing" % value)
+            if os.path.exists(output):
+                problems.append("output directory was created")
+            report(name, result, problems, failures)
+
+        # Missing prm file: nothing may be created at all.
+        missing = os.path.join(tmp, "no-such-file.prm")
+        before = set(os.listdir(tmp))
+        result = run(ljcz, missing, tmp)
+        problems = []
+        if result.returncode == 0:
+            problems.append("exit code 0")
+        if len(result.stderr.splitlines()) != 1:
+            problems.append("stderr has %d lines, expected 1" % len(result.stderr.splitlines()))
+        if "parameter file" not in result.stderr or missing not in result.stderr:
+            problems.append("entry ('parameter file') or value (the file name) missing")
+        if set(os.listdir(tmp)) != before:
+            problems.append("files were created: %s" % sorted(set(os.listdir(tmp)) - before))
+        report("missing prm file", result, problems, failures)
+
+        # A good input runs and writes its outputs.
+        output = os.path.join(tmp, "out-good")
+        prm = os.path.join(tmp, "good.prm")
+        with open(prm, "w") as handle:
+            handle.write(make_prm(output, lj={"Tensile strength": "2e6", "Shear strength": "1e6"}))
+        result = run(ljcz, prm, tmp)
+        problems = []
+        if result.returncode != 0:
+            problems.append("exit code %d" % result.returncode)
+        for name in ("law.csv", "summary.json"):
+            if not os.path.isfile(os.path.join(output, name)):
+                problems.append(name + " missing")
+        if result.stderr.strip():
+            problems.append("unexpected stderr")
+        report("good input", result, problems, failures)
+
+    print("%d cases failed" % len(failures) if failures else "all cases passed")
+    return 1 if failures else 0
+
+
+def report(name, result, problems, failures):
+    if problems:
+        failures.append(name)
+        print("FAILED %s: %s\n    exit %d, stderr: %r" % (name, "; ".join(problems), result.returncode, result.stderr))
+    else:
+        print("ok     %-40s exit %d: %s" % (name, result.returncode, result.stderr.strip()))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
