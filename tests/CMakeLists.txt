@@ -24,3 +24,13 @@ add_test(NAME material_point
                  ${CMAKE_SOURCE_DIR}/prm/material_point.prm)
 set_tests_properties(material_point PROPERTIES LABELS "input;scene")
 include(${CMAKE_CURRENT_SOURCE_DIR}/solver_tests.cmake)
+
+# Scene regressions and the parallel check, through the ljcz executable.
+add_test(NAME scene_mode_I
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_mode_I.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(scene_mode_I PROPERTIES LABELS "scene")
+add_test(NAME mpi_equals_serial
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equals_serial.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(mpi_equals_serial PROPERTIES LABELS "mpi" PROCESSORS 2)

@@ -18,8 +18,21 @@ import tempfile
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
 
 
-def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="", scene=True):
-    """A material-point prm: `lj` entries go into subsection Lennard-Jones."""
+def make_mode_I_prm(output, geometry):
+    """A Mode-I tension prm: `geometry` entries go into subsection Geometry."""
+    lines = ["set Scene = mode I tension", "set Output directory = " + output, "subsection Geometry"]
+    for key, value in geometry.items():
+        lines.append("  set %s = %s" % (key, value))
+    lines.append("end")
+    return "\n".join(lines) + "\n"
+
+
+def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="", scene=True,
+             mode_I=None):
+    """A material-point prm: `lj` entries go into subsection Lennard-Jones. With `mode_I`
+    (Geometry entries), a Mode-I tension prm instead."""
+    if mode_I is not None:
+        return make_mode_I_prm(output, mode_I)
     lines = []
     if scene:
         lines.append("set Scene = material point")
@@ -81,6 +94,16 @@ def main():
         ("unknown entry in a subsection (typo)",
          dict(lj={"Tensile strenght": "1e6"}), ["Tensile strenght"], "Tensile strenght"),
         ("Scene not set", dict(scene=False), ["Scene"], "not set"),
+        # Scene inputs (Mode-I tension).
+        ("missing mesh file", dict(mode_I={"Mesh file": "no-such-mesh.msh"}), ["Mesh file"],
+         "no-such-mesh.msh"),
+        ("interface above the body", dict(mode_I={"Interface height": "0.3"}), ["Interface height"],
+         "0.3"),
+        ("interface on the boundary", dict(mode_I={"Interface height": "0"}), ["Interface height"],
+         "0"),
+        ("interface off the mesh lines", dict(mode_I={"Interface height": "0.1037"}),
+         ["Interface height"], "0.1037"),
+        ("negative thickness", dict(mode_I={"Thickness": "-1"}), ["Thickness"], "-1"),
     ]
 
     with tempfile.TemporaryDirectory(prefix="ljcz-bad-inputs-") as tmp:

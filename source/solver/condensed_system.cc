@@ -2,6 +2,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <Epetra_CrsMatrix.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,15 +38,42 @@ namespace ljcz
       return all;
     }
 
-    /// Rank 0 collects variable-sized pieces.
+    template <typename T>
+    MPI_Datatype
+    mpi_type();
+    template <>
+    MPI_Datatype
+    mpi_type<int>()
+    {
+      return MPI_INT;
+    }
+    template <>
+    MPI_Datatype
+    mpi_type<double>()
+    {
+      return MPI_DOUBLE;
+    }
+
+    /// Rank 0 collects variable-sized pieces (MPI_Gatherv: large, no serialisation).
     template <typename T>
     std::vector<T>
     gather_to_root(MPI_Comm comm, const std::vector<T> &local)
     {
-      const std::vector<std::vector<T>> pieces = dealii::Utilities::MPI::gather(comm, local, 0);
-      std::vector<T>                    all;
-      for (const auto &piece : pieces)
-        all.insert(all.end(), piece.begin(), piece.end());
+      const int        size  = local.size();
+      const auto       sizes = dealii::Utilities::MPI::gather(comm, size, 0);
+      std::vector<int> displacements(sizes.size(), 0);
+      for (unsigned int r = 1; r < sizes.size(); ++r)
+        displacements[r] = displacements[r - 1] + sizes[r - 1];
+      std::vector<T> all(sizes.empty() ? 0 : displacements.back() + sizes.back());
+      MPI_Gatherv(local.data(),
+                  size,
+                  mpi_type<T>(),
+                  all.data(),
+                  sizes.data(),
+                  displacements.data(),
+                  mpi_type<T>(),
+                  0,
+                  comm);
       return all;
     }
   } // namespace
@@ -173,16 +202,25 @@ namespace ljcz
     const auto &bulk = dg.bulk_matrix();
 
     // Rank 0 collects the bulk matrix (global numbering) and the traction loads.
-    std::vector<int>    rows, columns;
-    std::vector<double> values;
-    for (const auto row : dg.locally_owned_dofs())
-      for (auto entry = bulk.begin(row); entry != bulk.end(row); ++entry)
-        if (entry->value() != 0.)
-          {
-            rows.push_back(row);
-            columns.push_back(entry->column());
-            values.push_back(entry->value());
-          }
+    // Epetra's row views: deal.II's matrix iterators copy every row and are slow here.
+    std::vector<int>       rows, columns;
+    std::vector<double>    values;
+    const Epetra_CrsMatrix &epetra = bulk.trilinos_matrix();
+    for (int local_row = 0; local_row < epetra.NumMyRows(); ++local_row)
+      {
+        int     n_entries = 0;
+        double *row_values = nullptr;
+        int    *row_columns = nullptr;
+        epetra.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
+        const int row = epetra.RowMap().GID(local_row);
+        for (int k = 0; k < n_entries; ++k)
+          if (row_values[k] != 0.)
+            {
+              rows.push_back(row);
+              columns.push_back(epetra.ColMap().GID(row_columns[k]));
+              values.push_back(row_values[k]);
+            }
+      }
     bulk_rows    = gather_to_root(comm, rows);
     bulk_columns = gather_to_root(comm, columns);
     bulk_values  = gather_to_root(comm, values);
