@@ -34,3 +34,11 @@ add_test(NAME mpi_equals_serial
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equals_serial.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 set_tests_properties(mpi_equals_serial PROPERTIES LABELS "mpi" PROCESSORS 2)
+add_test(NAME scene_snapback
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_snapback.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I_snapback.prm)
+set_tests_properties(scene_snapback PROPERTIES LABELS "scene;path-following")
+add_test(NAME stability_battery
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability_battery.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_CURRENT_BINARY_DIR}/stability_battery.md)
+set_tests_properties(stability_battery PROPERTIES LABELS "stability")

@@ -4,6 +4,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
 
 #include <fstream>
 
@@ -45,11 +46,26 @@ namespace ljcz::Scenes
                       Patterns::Anything(),
                       "A gmsh .msh file of the block instead of the generated mesh; its bottom "
                       "(y = min) and top (y = max) faces become the grips. Empty = generate.");
-    prm.declare_entry("Maximum elongation",
+    prm.declare_entry("Rotation angle",
+                      "0",
+                      Patterns::Double(-180., 180.),
+                      "Rotate the block (and its loading) about the origin by this angle, so that "
+                      "the interface is inclined to the mesh axes: the results must not change "
+                      "[degree]; range [-180, 180].");
+    prm.leave_subsection();
+    prm.enter_subsection("Loading");
+    prm.declare_entry("Grip motion",
+                      "0, 1",
+                      Patterns::List(Patterns::Double(), 2, 2),
+                      "Direction of the top grip's motion in the block's frame, per unit load "
+                      "factor: '0, 1' pulls the grips apart (Mode I), '1, 0' shears the interface "
+                      "[-]; not both zero. The bottom grip is fixed.");
+    prm.declare_entry("Final load factor",
                       "0.01",
-                      Patterns::Double(0.),
-                      "Safety stop: the run ends at this grip elongation even without complete "
-                      "separation [m]; range > 0.");
+                      Patterns::Double(),
+                      "The run ends when the load factor (the grip motion, m) reaches this value, "
+                      "unless the interface separates first; negative values compress [m]; "
+                      "range != 0.");
     prm.leave_subsection();
   }
 
@@ -66,7 +82,13 @@ namespace ljcz::Scenes
     cells_y            = prm.get_integer("Cells along height");
     cells_z            = prm.get_integer("Cells along thickness");
     mesh_file          = prm.get("Mesh file");
-    maximum_elongation = prm.get_double("Maximum elongation");
+    rotation           = prm.get_double("Rotation angle") * M_PI / 180.;
+    prm.leave_subsection();
+    prm.enter_subsection("Loading");
+    const std::vector<std::string> motion = dealii::Utilities::split_string_list(prm.get("Grip motion"));
+    grip_motion[0]     = dealii::Utilities::string_to_double(motion[0]);
+    grip_motion[1]     = dealii::Utilities::string_to_double(motion[1]);
+    final_load         = prm.get_double("Final load factor");
     prm.leave_subsection();
 
     check_entry(width > 0., "Geometry/Width", width, "> 0 (m)");
@@ -76,7 +98,8 @@ namespace ljcz::Scenes
                 "Geometry/Interface height",
                 interface_height,
                 "a value strictly between 0 and Height (the interface must cross the body)");
-    check_entry(maximum_elongation > 0., "Geometry/Maximum elongation", maximum_elongation, "> 0 (m)");
+    check_entry(final_load != 0., "Loading/Final load factor", final_load, "a value != 0 (m)");
+    check_entry(grip_motion.norm() > 0., "Loading/Grip motion", prm.get("Loading/Grip motion"), "a non-zero direction");
     if (mesh_file.empty())
       {
         const double rows = interface_height / height * cells_y;
@@ -137,34 +160,54 @@ namespace ljcz::Scenes
         std::ifstream       file(mesh_file);
         reader.read_msh(file);
       }
+    // The block frame: x along the width, y along the height, rotated by `rotation`.
+    const double            c = std::cos(rotation), s = std::sin(rotation);
+    dealii::Tensor<1, dim> along_height, along_width;
+    along_width[0] = c;
+    along_width[1] = s;
+    along_height[0] = -s;
+    along_height[1] = c;
+    if (rotation != 0.)
+      dealii::GridTools::transform(
+        [&](const dealii::Point<dim> &p) {
+          dealii::Point<dim> q = p;
+          q[0]                 = c * p[0] - s * p[1];
+          q[1]                 = s * p[0] + c * p[1];
+          return q;
+        },
+        mesh);
+    const auto height_of = [along_height](const dealii::Point<dim> &p) { return p * along_height; };
+
     // Grips by position, so that any mesh of the block works.
     const double tolerance = 1e-9 * height;
     for (const auto &cell : mesh.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         if (cell->at_boundary(f))
           {
-            const double y = cell->face(f)->center()[1];
+            const double y = height_of(cell->face(f)->center());
             cell->face(f)->set_boundary_id(y < tolerance ? 2 : y > height - tolerance ? 3 : 0);
           }
 
     ModelDescription<dim> description;
     description.thickness   = thickness;
-    description.is_cohesive = [this, tolerance](const auto &cell, const unsigned int f) {
-      return std::abs(cell->face(f)->center()[1] - interface_height) < tolerance;
+    description.is_cohesive = [this, tolerance, height_of](const auto &cell, const unsigned int f) {
+      return std::abs(height_of(cell->face(f)->center()) - interface_height) < tolerance;
     };
     DirichletCondition<dim> bottom, top;
     bottom.boundary_id = 2;
     top.boundary_id    = 3;
     bottom.components.fill(true);
     top.components.fill(true);
-    top.displacement[1] = 1.;
+    top.displacement = (grip_motion[0] * along_width + grip_motion[1] * along_height) /
+                       grip_motion.norm();
     description.dirichlet = {bottom, top};
 
     LoadStage tension;
     tension.name   = "tension";
-    tension.target = maximum_elongation;
+    tension.target = final_load;
 
-    const auto figures = [this](const RunResults<dim> &results, JsonObject &json) {
+    const auto figures = [this, along_width, along_height](const RunResults<dim> &results,
+                                                           JsonObject            &json) {
       const CohesiveInterface<dim> &interface = results.model.interface();
       const MPI_Comm                comm      = results.model.communicator();
       const double area        = interface.totals(comm).area * results.thickness;
@@ -179,8 +222,8 @@ namespace ljcz::Scenes
 
       // The paper's "middle spring": the cohesive point nearest the centre of the interface.
       dealii::Point<dim> centre;
-      centre[0] = 0.5 * width;
-      centre[1] = interface_height;
+      for (unsigned int d = 0; d < 2; ++d)
+        centre[d] = 0.5 * width * along_width[d] + interface_height * along_height[d];
       if (dim == 3)
         centre[dim - 1] = 0.5 * thickness;
       double nearest = std::numeric_limits<double>::max();

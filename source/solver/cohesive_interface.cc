@@ -148,6 +148,19 @@ namespace ljcz
 
 
   template <int dim>
+  bool
+  CohesiveInterface<dim>::advances(MPI_Comm communicator) const
+  {
+    bool advanced = false;
+    for (unsigned int p = 0; p < weights.size() && !advanced; ++p)
+      advanced = trial[p].broken != committed[p].broken ||
+                 trial[p].max_opening > committed[p].max_opening ||
+                 trial[p].max_slip > committed[p].max_slip;
+    return dealii::Utilities::MPI::logical_or(advanced, communicator);
+  }
+
+
+  template <int dim>
   InterfaceTotals
   CohesiveInterface<dim>::totals(MPI_Comm communicator) const
   {
@@ -178,14 +191,39 @@ namespace ljcz
 
 
   template <int dim>
-  double
-  CohesiveInterface<dim>::max_opening(MPI_Comm communicator) const
+  void
+  CohesiveInterface<dim>::set_first_global_point(const unsigned int offset)
   {
-    double largest = -std::numeric_limits<double>::max();
+    global_offset = offset;
+  }
+
+
+  template <int dim>
+  std::pair<unsigned int, double>
+  CohesiveInterface<dim>::largest_opening(MPI_Comm communicator) const
+  {
+    double       largest = -std::numeric_limits<double>::max();
+    unsigned int where   = dealii::numbers::invalid_unsigned_int;
     for (unsigned int p = 0; p < weights.size(); ++p)
-      if (!trial[p].broken)
-        largest = std::max(largest, jumps[p][0]);
-    return dealii::Utilities::MPI::max(largest, communicator);
+      if (!trial[p].broken && jumps[p][0] > largest)
+        {
+          largest = jumps[p][0];
+          where   = global_offset + p;
+        }
+    const double overall = dealii::Utilities::MPI::max(largest, communicator);
+    // Ties (a uniform opening): the lowest global number wins, on every rank alike.
+    const unsigned int chosen = dealii::Utilities::MPI::min(
+      largest == overall ? where : dealii::numbers::invalid_unsigned_int, communicator);
+    return {chosen, overall};
+  }
+
+
+  template <int dim>
+  double
+  CohesiveInterface<dim>::opening(const unsigned int point, MPI_Comm communicator) const
+  {
+    const bool mine = point >= global_offset && point < global_offset + weights.size();
+    return dealii::Utilities::MPI::sum(mine ? jumps[point - global_offset][0] : 0., communicator);
   }
 
   template class CohesiveInterface<2>;

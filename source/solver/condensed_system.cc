@@ -99,6 +99,7 @@ namespace ljcz
     work_s.reinit(n_points * dim);
     q.assign(n_loads, VectorType(n_c));
     conjugates.assign(n_loads, 0.);
+    lift_stiffness.assign(n_loads, 0.);
     dg.initialize_vector(u_ghosted, true);
   }
 
@@ -490,11 +491,12 @@ namespace ljcz
     capacitance = C;
     capacitance.compute_lu_factorization();
 
-    // dR/dlambda_k = S_cl e_k + B^T W D B_g e_k.
+    // dR/dlambda_k = S_cl e_k + B^T W D B_g e_k; d conj_k / dlambda_k = S_ll + B_g^T W D B_g.
     for (unsigned int k = 0; k < n_loads; ++k)
       {
         for (unsigned int i = 0; i < n_c; ++i)
           q[k][i] = S_cl(i, k);
+        lift_stiffness[k] = S_ll(k, k);
         for (unsigned int p = 0; p < n_points; ++p)
           {
             dealii::Tensor<1, dim> jump_rate, force_rate;
@@ -505,6 +507,7 @@ namespace ljcz
             for (unsigned int a = 0; a < dim; ++a)
               for (unsigned int b = 0; b < dim; ++b)
                 force_rate[a] += point_weights[p] * tangents[(p * dim + a) * dim + b] * jump_rate[b];
+            lift_stiffness[k] += jump_rate * force_rate;
             for (unsigned int j = 0; j < n_fd; ++j)
               {
                 const DofSource &source = point_sources[p * n_fd + j];
@@ -630,6 +633,48 @@ namespace ljcz
   {
     return conjugates[load];
   }
+
+  template <int dim>
+  void
+  CondensedSystem<dim>::conjugate_derivatives(const unsigned int load,
+                                              VectorType        &gradient,
+                                              double            &d_lambda) const
+  {
+    if (dg.is_displacement_load(load))
+      {
+        gradient = q[load];
+        d_lambda = lift_stiffness[load];
+      }
+    else
+      {
+        // conj = f_k . u = -(S_lc x + S_ll lambda)_k.
+        gradient.reinit(interface_dofs.size());
+        for (unsigned int i = 0; i < interface_dofs.size(); ++i)
+          gradient[i] = -S_cl(i, load);
+        d_lambda = -S_ll(load, load);
+      }
+  }
+
+
+  template <int dim>
+  void
+  CondensedSystem<dim>::jump_functional(const unsigned int   point,
+                                        VectorType          &a,
+                                        std::vector<double> &b) const
+  {
+    a.reinit(interface_dofs.size());
+    b.assign(n_loads, 0.);
+    for (unsigned int j = 0; j < n_fd; ++j)
+      {
+        const DofSource &source = point_sources[point * n_fd + j];
+        const double     weight = point_basis[point * n_fd + j][0];
+        if (source.slot >= 0)
+          a[source.slot] += weight;
+        else
+          b[source.load] += weight * source.value;
+      }
+  }
+
 
   template <int dim>
   double

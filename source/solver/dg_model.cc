@@ -89,6 +89,11 @@ namespace ljcz
       parameters.lobatto ? dealii::Quadrature<dim - 1>(dealii::QGaussLobatto<dim - 1>(n_q)) :
                            dealii::Quadrature<dim - 1>(dealii::QGauss<dim - 1>(n_q));
     cohesive.initialize(mapping_q, fe, quadrature, cohesive_faces, law);
+    const unsigned int n_points = cohesive.n_points();
+    unsigned int       offset   = 0;
+    MPI_Exscan(&n_points, &offset, 1, MPI_UNSIGNED, MPI_SUM, mpi_communicator);
+    cohesive.set_first_global_point(
+      dealii::Utilities::MPI::this_mpi_process(mpi_communicator) == 0 ? 0 : offset);
   }
 
 

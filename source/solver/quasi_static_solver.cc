@@ -77,13 +77,85 @@ namespace ljcz
 
 
   template <int dim, class System>
+  void
+  QuasiStaticSolver<dim, System>::conjugate_pair(const LoadStage &stage,
+                                                 const double     factor,
+                                                 const double     conjugate,
+                                                 double          &P,
+                                                 double          &Q) const
+  {
+    const bool displacement_load = dg.is_displacement_load(stage.load);
+    P                            = displacement_load ? factor : conjugate;
+    Q                            = displacement_load ? conjugate : factor;
+  }
+
+
+  template <int dim, class System>
+  double
+  QuasiStaticSolver<dim, System>::constraint_value(const LoadStage      &stage,
+                                                   const StepConstraint &constraint) const
+  {
+    switch (constraint.control)
+      {
+        case Control::displacement:
+          return 0.;
+        case Control::opening:
+          return dg.interface().opening(constraint.point, dg.communicator()) -
+                 constraint.start_opening - constraint.increment;
+        case Control::dissipation:
+          {
+            double P = 0., Q = 0.;
+            conjugate_pair(stage, loads[stage.load], system.conjugate(stage.load), P, Q);
+            return 0.5 * (constraint.start_Q * (P - constraint.start_P) -
+                          constraint.start_P * (Q - constraint.start_Q)) -
+                   constraint.increment;
+          }
+      }
+    return 0.;
+  }
+
+
+  template <int dim, class System>
+  void
+  QuasiStaticSolver<dim, System>::linearize_constraint(const LoadStage      &stage,
+                                                       const StepConstraint &constraint,
+                                                       VectorType           &a,
+                                                       double               &b) const
+  {
+    const unsigned int k = stage.load;
+    if (constraint.control == Control::opening)
+      {
+        a = constraint.opening_gradient;
+        b = constraint.opening_load_weights[k];
+        return;
+      }
+    double d_lambda = 0.;
+    system.conjugate_derivatives(k, a, d_lambda);
+    if (dg.is_displacement_load(k))
+      {
+        // g = (Q0 (lambda - lambda0) - lambda0 (F - F0)) / 2
+        a *= -0.5 * constraint.start_P;
+        b = 0.5 * constraint.start_Q - 0.5 * constraint.start_P * d_lambda;
+      }
+    else
+      {
+        // g = (lambda0 (d - d0) - d0 (lambda - lambda0)) / 2
+        a *= 0.5 * constraint.start_Q;
+        b = -0.5 * constraint.start_P + 0.5 * constraint.start_Q * d_lambda;
+      }
+  }
+
+
+  template <int dim, class System>
   bool
   QuasiStaticSolver<dim, System>::newton_step(const LoadStage &stage,
-                                              const double     step,
+                                              StepConstraint  &constraint,
                                               unsigned int    &iterations)
   {
-    loads = loads_committed;
-    loads[stage.load] += step;
+    const unsigned int k = stage.load;
+    loads                = loads_committed;
+    if (constraint.control == Control::displacement)
+      loads[k] += constraint.increment;
     x = x_committed;
     {
       dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
@@ -91,19 +163,32 @@ namespace ljcz
     }
     tangent_current = false;
 
-    VectorType trial, rhs;
+    const bool bordered = constraint.control != Control::displacement;
+    VectorType trial, rhs, dx_load, a;
     system.initialize_vector(trial);
     system.initialize_vector(rhs);
+    system.initialize_vector(dx_load);
+    system.initialize_vector(a);
+    const double g_scale = std::abs(constraint.increment);
+    const auto   merit   = [&](const double residual, const double g, const double scale) {
+      const double r = residual / scale, c = bordered ? g / g_scale : 0.;
+      return r * r + c * c;
+    };
+
     for (unsigned int it = 0;; ++it)
       {
         last_residual      = residual_norm();
         const double scale = std::max(system.force_scale(), 1e-3 * largest_scale);
+        const double g     = constraint_value(stage, constraint);
         if (newton.verbose)
           pcout << "      iteration " << it << "  |R| = " << scientific(last_residual)
-                << "  |R|/scale = " << scientific(last_residual / scale) << std::endl;
-        if (!std::isfinite(last_residual))
+                << "  |R|/scale = " << scientific(last_residual / scale)
+                << (bordered ? "  |g|/increment = " + scientific(std::abs(g) / g_scale) : "")
+                << std::endl;
+        if (!std::isfinite(last_residual) || !std::isfinite(g))
           return false;
-        if (last_residual <= std::max(newton.residual_tolerance * scale, system.roundoff_floor()))
+        if (last_residual <= std::max(newton.residual_tolerance * scale, system.roundoff_floor()) &&
+            std::abs(g) <= newton.residual_tolerance * g_scale)
           {
             iterations      = it;
             tangent_current = true;
@@ -113,24 +198,48 @@ namespace ljcz
         if (it == newton.max_iterations)
           return false;
 
+        // Bordered solve, one factorisation: K dx1 = -R, K dx2 = -q, then the load
+        // increment from the linearised constraint g + a . dx + b dlambda = 0.
         rhs = system.residual();
         rhs *= -1.;
+        double d_lambda = 0.;
         {
           dealii::TimerOutput::Scope scope(timers, "linear solve");
           system.solve(rhs, dx);
+          if (bordered)
+            {
+              rhs = system.load_derivative(k);
+              rhs *= -1.;
+              system.solve(rhs, dx_load);
+            }
         }
+        if (bordered)
+          {
+            double b = 0.;
+            linearize_constraint(stage, constraint, a, b);
+            const double denominator = a * dx_load + b;
+            if (!(std::abs(denominator) > 0.))
+              return false;
+            d_lambda = -(g + a * dx) / denominator;
+            dx.add(d_lambda, dx_load);
+          }
 
-        // Backtracking line search on |R|.
-        double alpha = 1.;
+        // Backtracking line search on the residual (and the constraint).
+        const double start  = merit(last_residual, g, scale);
+        const double load_0 = loads[k];
+        double       alpha  = 1.;
         for (unsigned int search = 0;; ++search)
           {
             trial = x;
             trial.add(alpha, dx);
+            loads[k] = load_0 + alpha * d_lambda;
             {
               dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
               system.evaluate(trial, loads, true);
             }
-            if (residual_norm() < last_residual || search == newton.line_search_steps)
+            const double now =
+              merit(residual_norm(), constraint_value(stage, constraint), scale);
+            if (now < start || search == newton.line_search_steps)
               break;
             alpha *= 0.5;
           }
@@ -217,14 +326,37 @@ namespace ljcz
 
 
   template <int dim, class System>
+  double &
+  QuasiStaticSolver<dim, System>::increment_of(const Control mode)
+  {
+    return mode == Control::displacement ? increment_displacement :
+           mode == Control::opening      ? increment_opening :
+                                           increment_dissipation;
+  }
+
+
+  template <int dim, class System>
   bool
   QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
   {
-    const double direction = stage.target >= loads_committed[stage.load] ? 1. : -1.;
-    if (increment == 0.)
-      increment = stepping.initial_increment;
+    const unsigned int k         = stage.load;
+    const double       direction = stage.target >= loads_committed[k] ? 1. : -1.;
+    const double       thickness = dim == 2 ? dg.description().thickness : 1.;
+    const std::string &choice    = stepping.control;
+    const bool         may_dissipate = choice == "dissipation" || choice == "automatic";
+    // Dissipation increments are fractions of what the faces can dissipate in Mode I.
+    fracture_energy_scale = std::max(dg.cohesive_law().mode_I_fracture_energy(),
+                                     dg.cohesive_law().mode_II_fracture_energy()) *
+                            dg.interface().totals(dg.communicator()).area * thickness;
+    if (increment_displacement == 0.)
+      {
+        increment_displacement = stepping.initial_increment;
+        increment_opening      = stepping.initial_increment;
+      }
+    control = choice == "opening" ? Control::opening : Control::displacement;
     unsigned int cutbacks = 0;
-    pcout << "Stage '" << stage.name << "'" << std::endl;
+    const double start_load = loads_committed[k];
+    pcout << "Stage '" << stage.name << "' (control: " << choice << ")" << std::endl;
 
     while (true)
       {
@@ -233,11 +365,26 @@ namespace ljcz
             stop_message = "complete separation (crack ratio 1)";
             return true;
           }
-        const double remaining = std::abs(stage.target - loads_committed[stage.load]);
-        if (remaining <= 1e-12 * std::max(1., std::abs(stage.target)))
+        const double remaining = stage.target - loads_committed[k];
+        if (direction * remaining <= 1e-12 * std::max(1., std::abs(stage.target)))
           {
             stop_message = "stage '" + stage.name + "' reached its target load";
             return true;
+          }
+        if (peak > 0. && std::abs(figures.force) < peak)
+          {
+            if (stepping.stop_force_fraction > 0. &&
+                std::abs(figures.force) <= stepping.stop_force_fraction * peak)
+              {
+                stop_message = "the force fell below " + scientific(stepping.stop_force_fraction, 2) +
+                               " of its peak after the peak";
+                return true;
+              }
+            if (direction * (loads_committed[k] - start_load) <= 0. && n_steps > 0)
+              {
+                stop_message = "the load factor returned to its start value after the peak";
+                return true;
+              }
           }
         if (n_steps >= stepping.maximum_steps)
           {
@@ -246,45 +393,194 @@ namespace ljcz
             return false;
           }
 
-        const double step       = direction * std::min(increment, remaining);
+        StepConstraint constraint;
+        constraint.control = control;
+        if (control == Control::displacement)
+          constraint.increment = direction * std::min(increment_displacement, std::abs(remaining));
+        else if (control == Control::opening)
+          {
+            const auto widest = dg.interface().largest_opening(dg.communicator());
+            if (widest.first == dealii::numbers::invalid_unsigned_int)
+              control = constraint.control = Control::displacement;
+            else
+              {
+                constraint.point         = widest.first;
+                constraint.start_opening = widest.second;
+                constraint.increment     = increment_opening;
+                system.jump_functional(constraint.point,
+                                       constraint.opening_gradient,
+                                       constraint.opening_load_weights);
+              }
+            if (control == Control::displacement)
+              constraint.increment = direction * std::min(increment_displacement, std::abs(remaining));
+          }
+        else
+          {
+            conjugate_pair(stage,
+                           loads_committed[k],
+                           conjugates_committed[k],
+                           constraint.start_P,
+                           constraint.start_Q);
+            constraint.increment = increment_dissipation / thickness;
+          }
+
         unsigned int iterations = 0;
-        const bool   converged  = newton_step(stage, step, iterations);
+        bool         converged  = newton_step(stage, constraint, iterations);
+        if (!converged)
+          {
+            // Retry with secant tangents in softening before cutting the step back.
+            restore();
+            dg.interface().use_secant_softening(true);
+            const unsigned int full = newton.max_iterations;
+            newton.max_iterations   = 4 * full;
+            converged               = newton_step(stage, constraint, iterations);
+            newton.max_iterations   = full;
+            dg.interface().use_secant_softening(false);
+            tangent_current = false;
+          }
+        const double step       = loads[k] - loads_committed[k];
         const bool   rising     = std::abs(figures.force) > std::abs(previous_force);
-        if (converged && rising && std::abs(trial_force(stage)) < std::abs(figures.force) &&
-            std::abs(step) > stepping.peak_resolution * std::abs(loads_committed[stage.load]))
+        if (converged && control == Control::displacement && rising &&
+            std::abs(trial_force(stage)) < std::abs(figures.force) &&
+            std::abs(step) > stepping.peak_resolution * std::abs(loads_committed[k]))
           {
             // This step passed a maximum of the force: redo it finer.
             restore();
-            increment = 0.5 * std::abs(step);
+            increment_displacement = 0.5 * std::abs(step);
+            continue;
+          }
+        // The energy constraint also has elastic-unloading solutions far away; a
+        // step that prescribes a release must open the interface further.
+        if (converged && control == Control::dissipation &&
+            !dg.interface().advances(dg.communicator()))
+          converged = false;
+        if (converged && !energy_consistent(stage))
+          {
+            // The trapezoidal work of the step misses the energy it stored and
+            // dissipated: the step jumped over structure in the response.
+            restore();
+            increment_of(control) *= 0.5;
+            pcout << "    step rejected by the energy check: increment "
+                  << scientific(increment_of(control), 3) << std::endl;
             continue;
           }
         if (converged)
           {
-            cutbacks = 0;
+            cutbacks                   = 0;
+            const double force_before  = figures.force;
+            const double dissipated    = figures.dissipation_cohesive;
+            double       P0 = 0., Q0 = 0., P1 = 0., Q1 = 0.;
+            conjugate_pair(stage, loads_committed[k], conjugates_committed[k], P0, Q0);
+            conjugate_pair(stage, loads[k], system.conjugate(k), P1, Q1);
+            step_release = 0.5 * (Q0 * (P1 - P0) - P0 * (Q1 - Q0)) * thickness;
             record_step(stage, iterations);
+
+            double &increment = increment_of(control);
+            const double largest =
+              control == Control::dissipation ?
+                stepping.maximum_dissipation_increment * fracture_energy_scale :
+                stepping.maximum_increment;
+            const double smallest =
+              control == Control::dissipation ? 1e-12 * fracture_energy_scale :
+                                                stepping.minimum_increment;
             if (iterations <= stepping.target_iterations / 2 + 1)
-              increment = std::min(1.5 * increment, stepping.maximum_increment);
+              increment = std::min(1.5 * increment, largest);
             else if (iterations > stepping.target_iterations)
-              increment = std::max(0.6 * increment, stepping.minimum_increment);
+              increment = std::max(0.6 * increment, smallest);
+
+            // Automatic switching: to the dissipation constraint once the faces dissipate,
+            // back to displacement control when, well past the peak, the response
+            // hardens again without dissipating (reloading, contact).
+            if (may_dissipate && control != Control::dissipation &&
+                figures.dissipation_cohesive > dissipated && step_release > 0.)
+              {
+                control               = Control::dissipation;
+                increment_dissipation = std::clamp(step_release,
+                                                   1e-6 * fracture_energy_scale,
+                                                   stepping.initial_dissipation_increment *
+                                                     fracture_energy_scale);
+                pcout << "    switching to dissipation control, increment "
+                      << scientific(increment_dissipation, 3) << " J" << std::endl;
+              }
+            else if (choice == "automatic" && control == Control::dissipation &&
+                     direction * step > 0. && std::abs(figures.force) > std::abs(force_before) &&
+                     figures.dissipation_cohesive <= dissipated &&
+                     std::abs(figures.force) < 0.9 * peak)
+              {
+                control = Control::displacement;
+                pcout << "    the response hardens: back to displacement control" << std::endl;
+              }
             continue;
           }
 
-        // Failed: back to the last converged state, halve the step.
+        // Failed: back to the last converged state, halve the step. Under displacement
+        // control near a limit point the dissipation constraint can take over.
         restore();
+        if (may_dissipate && control == Control::displacement && step_release > 0.)
+          {
+            control               = Control::dissipation;
+            increment_dissipation = std::clamp(step_release,
+                                               1e-6 * fracture_energy_scale,
+                                               stepping.initial_dissipation_increment *
+                                                 fracture_energy_scale);
+            pcout << "    switching to dissipation control at a limit point, increment "
+                  << scientific(increment_dissipation, 3) << " J" << std::endl;
+            continue;
+          }
+        double &increment = increment_of(control);
         increment *= 0.5;
         ++cutbacks;
         pcout << "    Newton did not converge (|R| = " << scientific(last_residual, 2)
               << "): cutting the increment to " << scientific(increment, 3) << std::endl;
-        if (cutbacks > stepping.maximum_cutbacks || increment < stepping.minimum_increment)
+        if (control == Control::dissipation && cutbacks >= 4)
+          {
+            // Near the end of the softening the constraint degenerates (no energy left).
+            control = Control::displacement;
+            pcout << "    falling back to displacement control" << std::endl;
+          }
+        const double smallest = control == Control::dissipation ? 1e-12 * fracture_energy_scale :
+                                                                  stepping.minimum_increment;
+        if (cutbacks > stepping.maximum_cutbacks || increment_of(control) < smallest)
           {
             stop_message = "Newton did not converge at step " + std::to_string(n_steps + 1) +
                            " (stage '" + stage.name + "', load factor " +
-                           scientific(loads_committed[stage.load]) + ", residual " +
+                           scientific(loads_committed[k]) + ", residual " +
                            scientific(last_residual, 2) + ") after " + std::to_string(cutbacks) +
                            " cutbacks of the increment";
             return false;
           }
       }
+  }
+
+
+  template <int dim, class System>
+  bool
+  QuasiStaticSolver<dim, System>::energy_consistent(const LoadStage &stage) const
+  {
+    const double thickness = dim == 2 ? dg.description().thickness : 1.;
+    double       work      = 0.;
+    for (unsigned int k = 0; k < loads.size(); ++k)
+      {
+        const double change = loads[k] - loads_committed[k];
+        if (dg.is_displacement_load(k))
+          work += 0.5 * (conjugates_committed[k] + system.conjugate(k)) * change;
+        else
+          work += 0.5 * (loads_committed[k] + loads[k]) *
+                  (system.conjugate(k) - conjugates_committed[k]);
+      }
+    work *= thickness;
+    const InterfaceTotals totals = dg.interface().totals(dg.communicator());
+    const double          stored_after =
+      (system.elastic_energy() + totals.stored_energy + totals.dissipation_cohesive +
+       totals.dissipation_friction) *
+      thickness;
+    const double stored_before = figures.energy_elastic + figures.energy_interface +
+                                 figures.dissipation_cohesive + figures.dissipation_friction;
+    const double change = stored_after - stored_before;
+    (void)stage;
+    return std::abs(work - change) <=
+           stepping.energy_tolerance * std::max(std::abs(work), std::abs(change)) +
+             1e-6 * fracture_energy_scale;
   }
 
 

@@ -79,9 +79,15 @@ namespace ljcz
     prm.enter_subsection("Path following");
     prm.declare_entry("Control",
                       "displacement",
-                      Patterns::Selection("displacement"),
-                      "The constraint that fixes each load step: 'displacement' prescribes the load "
-                      "factor.");
+                      Patterns::Selection("displacement|opening|dissipation|automatic"),
+                      "The constraint that fixes each load step, the load factor being an unknown "
+                      "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
+                      "opening of the widest-open intact cohesive point grow by the increment "
+                      "(indirect displacement control, passes snap-backs); 'dissipation' starts "
+                      "under displacement control and, once the faces dissipate, prescribes the "
+                      "energy each step releases (Gutierrez 2004; Verhoosel, Remmers and Gutierrez "
+                      "2009); 'automatic' does the same and returns to displacement control when "
+                      "the response hardens.");
     prm.declare_entry("Initial increment",
                       initial_increment,
                       Patterns::Double(0.),
@@ -114,6 +120,28 @@ namespace ljcz
                       "A step that passes a maximum of the force is repeated with halved "
                       "increments until it is shorter than this fraction of the load factor, so "
                       "the peak is resolved whatever the increments elsewhere [-]; range > 0.");
+    prm.declare_entry("Initial dissipation increment",
+                      "0.005",
+                      Patterns::Double(0.),
+                      "Largest energy the first dissipation-controlled step releases, as a fraction "
+                      "of G_I x cohesive area [-]; range > 0.");
+    prm.declare_entry("Maximum dissipation increment",
+                      "0.02",
+                      Patterns::Double(0.),
+                      "Largest energy one step releases, as a fraction of G_I x cohesive area [-]; "
+                      "range >= Initial dissipation increment.");
+    prm.declare_entry("Energy tolerance",
+                      "0.05",
+                      Patterns::Double(0.),
+                      "A converged step is accepted only if its trapezoidal external work matches "
+                      "the change of stored and dissipated energy to this fraction; otherwise it "
+                      "is redone with half the increment (this catches steps that jump over a "
+                      "peak) [-]; range > 0.");
+    prm.declare_entry("Stop force fraction",
+                      "0",
+                      Patterns::Double(0., 1.),
+                      "After the peak, stop when the force falls below this fraction of it; 0 = "
+                      "run on (to separation or the target) [-]; range [0, 1).");
     prm.declare_entry("Loading velocity",
                       "1e-8",
                       Patterns::Double(0.),
@@ -134,6 +162,10 @@ namespace ljcz
     maximum_cutbacks  = prm.get_integer("Maximum cutbacks");
     target_iterations = prm.get_integer("Target iterations");
     peak_resolution   = prm.get_double("Peak resolution");
+    initial_dissipation_increment = prm.get_double("Initial dissipation increment");
+    maximum_dissipation_increment = prm.get_double("Maximum dissipation increment");
+    stop_force_fraction           = prm.get_double("Stop force fraction");
+    energy_tolerance              = prm.get_double("Energy tolerance");
     loading_velocity  = prm.get_double("Loading velocity");
     prm.leave_subsection();
     const std::string path = "Path following/";
@@ -147,6 +179,19 @@ namespace ljcz
                 maximum_increment,
                 ">= Initial increment");
     check_entry(peak_resolution > 0., path + "Peak resolution", peak_resolution, "> 0");
+    check_entry(initial_dissipation_increment > 0.,
+                path + "Initial dissipation increment",
+                initial_dissipation_increment,
+                "> 0");
+    check_entry(maximum_dissipation_increment >= initial_dissipation_increment,
+                path + "Maximum dissipation increment",
+                maximum_dissipation_increment,
+                ">= Initial dissipation increment");
+    check_entry(energy_tolerance > 0., path + "Energy tolerance", energy_tolerance, "> 0");
+    check_entry(stop_force_fraction < 1.,
+                path + "Stop force fraction",
+                stop_force_fraction,
+                "a value in [0, 1)");
     check_entry(loading_velocity > 0., path + "Loading velocity", loading_velocity, "> 0 (m/s)");
   }
 } // namespace ljcz

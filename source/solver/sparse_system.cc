@@ -23,6 +23,13 @@ namespace ljcz
     for (auto &vector : q)
       dg.initialize_vector(vector);
     conjugates.assign(n_loads, 0.);
+    lift_stiffness.assign(n_loads, 0.);
+    lifts_ghosted.resize(n_loads);
+    for (unsigned int k = 0; k < n_loads; ++k)
+      {
+        dg.initialize_vector(lifts_ghosted[k], true);
+        lifts_ghosted[k] = dg.lift(k);
+      }
     for (const ConstrainedDof &dof : dg.constrained_dofs())
       prescribed_rows.push_back(dof.index);
     tangent.reinit(dg.bulk_matrix());
@@ -97,7 +104,10 @@ namespace ljcz
         for (unsigned int k = 0; k < n_loads; ++k)
           {
             if (dg.is_displacement_load(k))
-              tangent.vmult(q[k], dg.lift(k));
+              {
+                tangent.vmult(q[k], dg.lift(k));
+                lift_stiffness[k] = dg.lift(k) * q[k];
+              }
             else
               {
                 q[k] = dg.traction_load(k);
@@ -135,6 +145,62 @@ namespace ljcz
   {
     direct->solve(solution, rhs);
   }
+
+  template <int dim>
+  void
+  SparseSystem<dim>::conjugate_derivatives(const unsigned int load,
+                                           VectorType        &gradient,
+                                           double            &d_lambda) const
+  {
+    if (dg.is_displacement_load(load))
+      {
+        gradient = q[load];
+        d_lambda = lift_stiffness[load];
+      }
+    else
+      {
+        // d (f_k . u) / dx = f_k on the free dofs; f_k has no entries on prescribed ones.
+        gradient = dg.traction_load(load);
+        d_lambda = 0.;
+      }
+  }
+
+
+  template <int dim>
+  void
+  SparseSystem<dim>::jump_functional(const unsigned int   point,
+                                     VectorType          &a,
+                                     std::vector<double> &b) const
+  {
+    const CohesiveInterface<dim> &interface = dg.interface();
+    VectorType                    writable;
+    writable.reinit(dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
+    b.assign(lifts_ghosted.size(), 0.);
+    const unsigned int first = interface.first_global_point();
+    if (point >= first && point < first + interface.n_points())
+      {
+        const unsigned int face = (point - first) / interface.points_per_face();
+        const unsigned int q    = (point - first) % interface.points_per_face();
+        const auto        &dofs = interface.dofs_of_face(face);
+        for (unsigned int j = 0; j < dofs.size(); ++j)
+          {
+            const double weight = interface.jump_basis(face, q, j)[0];
+            writable(dofs[j]) += weight;
+            for (unsigned int k = 0; k < b.size(); ++k)
+              b[k] += weight * lifts_ghosted[k](dofs[j]);
+          }
+      }
+    writable.compress(dealii::VectorOperation::add);
+    dg.initialize_vector(a);
+    a = writable;
+    // Prescribed dofs move with the loads (counted in b), not with x.
+    for (const ConstrainedDof &dof : dg.constrained_dofs())
+      a[dof.index] = 0.;
+    a.compress(dealii::VectorOperation::insert);
+    for (double &value : b)
+      value = dealii::Utilities::MPI::sum(value, dg.communicator());
+  }
+
 
   template <int dim>
   double

@@ -4,6 +4,8 @@
 #include <ljcz/scenes/meshed_scene.h>
 #include <ljcz/scenes/scene.h>
 
+#include <deal.II/base/tensor.h>
+
 namespace ljcz::Scenes
 {
   /**
@@ -28,7 +30,8 @@ namespace ljcz::Scenes
     run_in(MeshedRun<dim> &runner);
 
     MeshedSceneParameters common;
-    double                width, height, thickness, interface_height, maximum_elongation;
+    double                width, height, thickness, interface_height, rotation, final_load;
+    dealii::Tensor<1, 2>  grip_motion;
     unsigned int          cells_x, cells_y, cells_z;
     std::string           mesh_file;
     double                input_strength, input_energy;

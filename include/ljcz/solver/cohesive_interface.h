@@ -100,13 +100,46 @@ namespace ljcz
     void
     reset_trial();
 
+    /**
+     * Replace the normal tangent of points opening in softening by their secant
+     * T_n / dn. The residual is unchanged, so Newton converges to the same state,
+     * linearly but robustly: the consistent tangent is negative there, and where
+     * points around a localising crack alternate between softening and secant
+     * unloading, full Newton can cycle.
+     */
+    void
+    use_secant_softening(bool secant)
+    {
+      secant_softening = secant;
+    }
+
+    /// Did the last evaluated state open or slip any intact point beyond its history
+    /// (over all ranks)? False for purely elastic (secant) unloading and reloading.
+    bool
+    advances(MPI_Comm communicator) const;
+
     /// Integrals at the last evaluated (trial) state, summed over all ranks.
     InterfaceTotals
     totals(MPI_Comm communicator) const;
 
-    /// Largest opening among the intact points at the last evaluated state (all ranks).
+    /// Number this rank's points from `offset` on (points of all ranks, rank by rank).
+    void
+    set_first_global_point(unsigned int offset);
+
+    unsigned int
+    first_global_point() const
+    {
+      return global_offset;
+    }
+
+    /// The intact point with the largest opening at the last evaluated state, over all
+    /// ranks: its global number and opening (invalid_unsigned_int if none is intact).
+    std::pair<unsigned int, double>
+    largest_opening(MPI_Comm communicator) const;
+
+    /// Opening of global point `point` at the last evaluation, on every rank.
     double
-    max_opening(MPI_Comm communicator) const;
+    opening(unsigned int point, MPI_Comm communicator) const;
 
     /// Per-point data of the last evaluated state, for output.
     const std::vector<dealii::Point<dim>> &
@@ -176,8 +209,10 @@ namespace ljcz
   private:
     std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law;
 
-    unsigned int n_q  = 0;
-    unsigned int n_fd = 0;
+    bool         secant_softening = false;
+    unsigned int n_q           = 0;
+    unsigned int n_fd          = 0;
+    unsigned int global_offset = 0;
 
     std::vector<std::vector<dealii::types::global_dof_index>> face_dofs;
     std::vector<std::vector<dealii::Point<dim>>>              vertices;
@@ -230,6 +265,13 @@ namespace ljcz
             stored[point]    = response.stored_energy;
             damage[point]    = response.damage;
 
+            if (secant_softening && !trial[point].broken &&
+                jump[0] > law->peak_opening() && jump[0] >= committed[point].max_opening)
+              {
+                for (unsigned int d = 0; d < dim; ++d)
+                  response.tangent[0][d] = 0.;
+                response.tangent[0][0] = response.traction[0] / jump[0];
+              }
             const double w = weights[point];
             if (with_tangent)
               tangents[point] = response.tangent;

@@ -62,6 +62,14 @@ namespace ljcz
     double
     conjugate(unsigned int load) const;
 
+    /// As SparseSystem::conjugate_derivatives.
+    void
+    conjugate_derivatives(unsigned int load, VectorType &gradient, double &d_lambda) const;
+
+    /// As SparseSystem::jump_functional.
+    void
+    jump_functional(unsigned int point, VectorType &a, std::vector<double> &b) const;
+
     double
     force_scale() const;
 
@@ -122,6 +130,7 @@ namespace ljcz
 
     VectorType              r, work_z, work_t, work_s;
     std::vector<VectorType> q;
+    std::vector<double>     lift_stiffness;
     std::vector<double>     conjugates;
     double                  scale = 0., floor = 0., energy = 0., S_norm = 0.;
     VectorType              x_last;

@@ -106,11 +106,55 @@ namespace ljcz
     out();
 
   private:
+    /// How the current step is constrained.
+    enum class Control
+    {
+      /// The stage's load factor is prescribed.
+      displacement,
+      /// The opening of the widest-open intact point grows by the increment.
+      opening,
+      /// The energy released, (Q0 dP - P0 dQ) / 2 (Gutierrez 2004), equals the increment.
+      dissipation
+    };
+
+    /// The constraint g(x, lambda) = 0 of one step, with the committed state it starts from.
+    struct StepConstraint
+    {
+      Control      control   = Control::displacement;
+      double       increment = 0.;
+      unsigned int point     = 0;
+      double       start_opening = 0.;
+      double       start_P = 0., start_Q = 0.;
+      VectorType          opening_gradient;
+      std::vector<double> opening_load_weights;
+    };
+
     bool
-    newton_step(const LoadStage &stage, double increment, unsigned int &iterations);
+    newton_step(const LoadStage &stage, StepConstraint &constraint, unsigned int &iterations);
+
+    /// g at the last evaluation, and its linearisation a . dx + b dlambda.
+    double
+    constraint_value(const LoadStage &stage, const StepConstraint &constraint) const;
+    void
+    linearize_constraint(const LoadStage      &stage,
+                         const StepConstraint &constraint,
+                         VectorType           &a,
+                         double               &b) const;
+
+    /// The work-conjugate pair of the stage's load: P displacement-like, Q force-like.
+    void
+    conjugate_pair(const LoadStage &stage, double factor, double conjugate, double &P, double &Q) const;
+
+    double &
+    increment_of(Control control);
 
     void
     record_step(const LoadStage &stage, unsigned int iterations);
+
+    /// Does the trapezoidal work of the step just computed match the change of
+    /// stored and dissipated energy (Path following/Energy tolerance)?
+    bool
+    energy_consistent(const LoadStage &stage) const;
 
     /// Back to the last converged state.
     void
@@ -140,12 +184,17 @@ namespace ljcz
     bool                tangent_current = false;
     double              largest_scale   = 0.;
     double              last_residual   = 0.;
-    double              increment       = 0.;
+    double              increment_displacement = 0.;
+    double              increment_opening      = 0.;
+    double              increment_dissipation  = 0.;
+    Control             control                = Control::displacement;
+    double              fracture_energy_scale  = 0.;
 
     StateFigures  figures;
     double        peak        = 0.;
     double        peak_at     = 0.;
     double        previous_force = 0.;
+    double        step_release   = 0.;
     double        travelled   = 0.;
     unsigned int  n_steps     = 0;
     unsigned int  n_iterations = 0;
