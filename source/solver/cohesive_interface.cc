@@ -115,7 +115,8 @@ namespace ljcz
         for (const unsigned int v : face.cell->face(face.face_no)->vertex_indices())
           corners.push_back(face.cell->face(face.face_no)->vertex(v));
         vertices.push_back(corners);
-        face_cells.push_back({face.cell->active_cell_index(), face.neighbor->active_cell_index()});
+        face_cells.push_back(
+          {{face.cell->active_cell_index(), face.neighbor->active_cell_index()}});
       }
 
     committed.assign(weights.size(), History());
@@ -176,13 +177,13 @@ namespace ljcz
         local.normal_force += w * tractions[p][0];
         local.shear_force += w * tractions[p][1];
       }
-    std::array<double, 7> values = {local.area,
-                                    local.broken_area,
-                                    local.stored_energy,
-                                    local.dissipation_cohesive,
-                                    local.dissipation_friction,
-                                    local.normal_force,
-                                    local.shear_force};
+    std::array<double, 7> values = {{local.area,
+                                     local.broken_area,
+                                     local.stored_energy,
+                                     local.dissipation_cohesive,
+                                     local.dissipation_friction,
+                                     local.normal_force,
+                                     local.shear_force}};
     dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(values.data(), values.size()),
                                 communicator,
                                 dealii::ArrayView<double>(values.data(), values.size()));

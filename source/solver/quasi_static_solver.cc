@@ -344,7 +344,7 @@ namespace ljcz
     const double       thickness = dim == 2 ? dg.description().thickness : 1.;
     const std::string &choice    = stepping.control;
     const bool         may_dissipate = choice == "dissipation" || choice == "automatic";
-    // Dissipation increments are fractions of what the faces can dissipate in Mode I.
+    // What the faces can dissipate: the floor of energy increments.
     fracture_energy_scale = std::max(dg.cohesive_law().mode_I_fracture_energy(),
                                      dg.cohesive_law().mode_II_fracture_energy()) *
                             dg.interface().totals(dg.communicator()).area * thickness;
@@ -454,10 +454,13 @@ namespace ljcz
         if (converged && control == Control::dissipation &&
             !dg.interface().advances(dg.communicator()))
           converged = false;
-        if (converged && !energy_consistent(stage))
+        if (converged && control == Control::displacement && !energy_consistent(stage))
           {
             // The trapezoidal work of the step misses the energy it stored and
-            // dissipated: the step jumped over structure in the response.
+            // dissipated: the step jumped over structure in the response. (Only
+            // under displacement control: the path constraints size their steps by
+            // opening or energy, and their steps pass turning points of the force,
+            // where the trapezoidal rule is poor by nature.)
             restore();
             increment_of(control) *= 0.5;
             pcout << "    step rejected by the energy check: increment "
@@ -478,7 +481,7 @@ namespace ljcz
             double &increment = increment_of(control);
             const double largest =
               control == Control::dissipation ?
-                stepping.maximum_dissipation_increment * fracture_energy_scale :
+                stepping.maximum_dissipation_increment * work_scale() :
                 stepping.maximum_increment;
             const double smallest =
               control == Control::dissipation ? 1e-12 * fracture_energy_scale :
@@ -498,7 +501,7 @@ namespace ljcz
                 increment_dissipation = std::clamp(step_release,
                                                    1e-6 * fracture_energy_scale,
                                                    stepping.initial_dissipation_increment *
-                                                     fracture_energy_scale);
+                                                     work_scale());
                 pcout << "    switching to dissipation control, increment "
                       << scientific(increment_dissipation, 3) << " J" << std::endl;
               }
@@ -522,7 +525,7 @@ namespace ljcz
             increment_dissipation = std::clamp(step_release,
                                                1e-6 * fracture_energy_scale,
                                                stepping.initial_dissipation_increment *
-                                                 fracture_energy_scale);
+                                                 work_scale());
             pcout << "    switching to dissipation control at a limit point, increment "
                   << scientific(increment_dissipation, 3) << " J" << std::endl;
             continue;
@@ -550,6 +553,14 @@ namespace ljcz
             return false;
           }
       }
+  }
+
+
+  template <int dim, class System>
+  double
+  QuasiStaticSolver<dim, System>::work_scale() const
+  {
+    return std::max(std::abs(figures.work_external), 1e-6 * fracture_energy_scale);
   }
 
 

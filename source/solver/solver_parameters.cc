@@ -124,16 +124,17 @@ namespace ljcz
                       "0.005",
                       Patterns::Double(0.),
                       "Largest energy the first dissipation-controlled step releases, as a fraction "
-                      "of G_I x cohesive area [-]; range > 0.");
+                      "of the external work done so far [-]; range > 0.");
     prm.declare_entry("Maximum dissipation increment",
-                      "0.02",
+                      "0.03",
                       Patterns::Double(0.),
-                      "Largest energy one step releases, as a fraction of G_I x cohesive area [-]; "
-                      "range >= Initial dissipation increment.");
+                      "Largest energy one step releases, as a fraction of the external work done so "
+                      "far [-]; range >= Initial dissipation increment.");
     prm.declare_entry("Energy tolerance",
                       "0.05",
                       Patterns::Double(0.),
-                      "A converged step is accepted only if its trapezoidal external work matches "
+                      "Under displacement control a converged step is accepted only if its "
+                      "trapezoidal external work matches "
                       "the change of stored and dissipated energy to this fraction; otherwise it "
                       "is redone with half the increment (this catches steps that jump over a "
                       "peak) [-]; range > 0.");

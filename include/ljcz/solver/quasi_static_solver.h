@@ -156,6 +156,10 @@ namespace ljcz
     bool
     energy_consistent(const LoadStage &stage) const;
 
+    /// The energy scale of dissipation increments: the external work so far.
+    double
+    work_scale() const;
+
     /// Back to the last converged state.
     void
     restore();
@@ -174,8 +178,8 @@ namespace ljcz
     std::string             directory;
     unsigned int            output_interval;
 
-    dealii::ConditionalOStream pcout;
     const dealii::Timer       &clock;
+    dealii::ConditionalOStream pcout;
     mutable dealii::TimerOutput timers;
 
     VectorType          x, x_committed, dx;

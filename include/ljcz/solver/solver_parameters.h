@@ -48,7 +48,7 @@ namespace ljcz
     unsigned int target_iterations = 4;
     double       peak_resolution   = 0.01;
     double       initial_dissipation_increment = 0.005;
-    double       maximum_dissipation_increment = 0.02;
+    double       maximum_dissipation_increment = 0.03;
     double       stop_force_fraction           = 0.;
     double       energy_tolerance              = 0.05;
     double       loading_velocity  = 1e-8;
