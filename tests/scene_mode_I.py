@@ -4,10 +4,9 @@
 Usage: scene_mode_I.py <ljcz> <prm/mode_I.prm>
 
 Runs the shipped prm (10 x 20 cells) to complete separation and checks the physics:
-- peak traction within 0.2 % of sigma_t: the bulk next to the interface is not in exact
-  uniaxial stress (clamped grips, nu = 0.25), so the average traction peaks slightly
-  below sigma_t; the step control resolves the peak to 1 % of its load factor, which
-  costs at most 1e-4 of the peak;
+- peak traction within 0.1 % of sigma_t (the issue asks 0.2 %): the step control
+  resolves the peak to 1 % of its load factor, which costs about 1e-4 of the peak;
+  the clamped grips (nu = 0.25) leave the traction at the peak uniform to 2e-5;
 - cohesive dissipation within 0.5 % of G_I x area (exactly G_I per point at breakage;
   0.5 % covers the work of the traction jump at the cut-off);
 - energy balance better than 1 % (trapezoidal external work, second order in the step);
@@ -36,7 +35,7 @@ def main():
         checks.check(header == t.HISTORY_COLUMNS, "history.csv columns as in outputs.md")
         checks.check(t.all_finite(rows), "history.csv holds finite numbers only")
         error = figures["peak_traction"]["relative_error"]
-        checks.check(abs(error) <= 2e-3, "peak traction vs sigma_t: %.3e (limit 2e-3)" % error)
+        checks.check(abs(error) <= 1e-3, "peak traction vs sigma_t: %.3e (limit 1e-3)" % error)
         error = figures["dissipation_cohesive"]["relative_error"]
         checks.check(abs(error) <= 5e-3, "cohesive dissipation vs G_I x area: %.3e (limit 5e-3)" % error)
         error = figures["spring_dissipation"]["relative_error"]

@@ -273,7 +273,8 @@ namespace ljcz
 
     const InterfaceTotals totals = interface.totals(dg.communicator());
     const unsigned int    k      = stage.load;
-    previous_force               = figures.force;
+    const double          load_before = figures.load_factor;
+    const double force_before    = figures.force;
     figures.load_factor          = loads[k];
     if (dg.is_displacement_load(k))
       {
@@ -290,6 +291,8 @@ namespace ljcz
     figures.energy_interface     = totals.stored_energy * thickness;
     figures.dissipation_cohesive = totals.dissipation_cohesive * thickness;
     figures.dissipation_friction = totals.dissipation_friction * thickness;
+    last_slope = (std::abs(figures.force) - std::abs(force_before)) /
+                 std::max(std::abs(figures.load_factor - load_before), 1e-300);
     if (std::abs(figures.force) > peak)
       {
         peak    = std::abs(figures.force);
@@ -438,13 +441,16 @@ namespace ljcz
             dg.interface().use_secant_softening(false);
             tangent_current = false;
           }
-        const double step       = loads[k] - loads_committed[k];
-        const bool   rising     = std::abs(figures.force) > std::abs(previous_force);
-        if (converged && control == Control::displacement && rising &&
-            std::abs(trial_force(stage)) < std::abs(figures.force) &&
+        // Approaching a maximum of the force the response bends: a step whose slope
+        // falls below half the last one (or turns negative) is redone finer until it
+        // is shorter than the peak resolution, so no step jumps over the peak.
+        const double step  = loads[k] - loads_committed[k];
+        const double slope = (std::abs(trial_force(stage)) - std::abs(figures.force)) /
+                             std::max(std::abs(step), 1e-300);
+        if (converged && control == Control::displacement && last_slope > 0. &&
+            slope < 0.5 * last_slope &&
             std::abs(step) > stepping.peak_resolution * std::abs(loads_committed[k]))
           {
-            // This step passed a maximum of the force: redo it finer.
             restore();
             increment_displacement = 0.5 * std::abs(step);
             continue;

@@ -117,7 +117,8 @@ namespace ljcz
     prm.declare_entry("Peak resolution",
                       "0.01",
                       Patterns::Double(0.),
-                      "A step that passes a maximum of the force is repeated with halved "
+                      "Under displacement control a step whose force-displacement slope falls "
+                      "below half the previous one (near a peak) is repeated with halved "
                       "increments until it is shorter than this fraction of the load factor, so "
                       "the peak is resolved whatever the increments elsewhere [-]; range > 0.");
     prm.declare_entry("Initial dissipation increment",

@@ -197,7 +197,7 @@ namespace ljcz
     StateFigures  figures;
     double        peak        = 0.;
     double        peak_at     = 0.;
-    double        previous_force = 0.;
+    double        last_slope     = 0.;
     double        step_release   = 0.;
     double        travelled   = 0.;
     unsigned int  n_steps     = 0;
