@@ -42,3 +42,7 @@ add_test(NAME stability_battery
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability_battery.py $<TARGET_FILE:ljcz>
                  ${CMAKE_CURRENT_BINARY_DIR}/stability_battery.md)
 set_tests_properties(stability_battery PROPERTIES LABELS "stability")
+add_test(NAME scene_peer_bar
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_peer_bar.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/peer_bar_bilinear.prm)
+set_tests_properties(scene_peer_bar PROPERTIES LABELS "scene;condensation")

@@ -60,6 +60,18 @@ namespace ljcz::Scenes
                       "Direction of the top grip's motion in the block's frame, per unit load "
                       "factor: '0, 1' pulls the grips apart (Mode I), '1, 0' shears the interface "
                       "[-]; not both zero. The bottom grip is fixed.");
+    prm.declare_entry("Grips",
+                      "clamped",
+                      Patterns::Selection("clamped|rollers"),
+                      "'clamped': both grips hold every displacement component (the paper's "
+                      "test); 'rollers': they prescribe only the component along the height, and "
+                      "the two left corners are held across it (the peer code's bar). Rollers need "
+                      "Rotation angle = 0.");
+    prm.declare_entry("Stop at separation",
+                      "true",
+                      Patterns::Bool(),
+                      "End the run when every cohesive point is broken (else run on to the final "
+                      "load factor).");
     prm.declare_entry("Final load factor",
                       "0.01",
                       Patterns::Double(),
@@ -71,6 +83,12 @@ namespace ljcz::Scenes
 
 
   ModeITension::ModeITension(dealii::ParameterHandler &prm)
+    : ModeITension(prm, Flavor::paper_test)
+  {}
+
+
+  ModeITension::ModeITension(dealii::ParameterHandler &prm, const Flavor flavor)
+    : flavor(flavor)
   {
     common.parse_parameters(prm);
     prm.enter_subsection("Geometry");
@@ -89,6 +107,8 @@ namespace ljcz::Scenes
     grip_motion[0]     = dealii::Utilities::string_to_double(motion[0]);
     grip_motion[1]     = dealii::Utilities::string_to_double(motion[1]);
     final_load         = prm.get_double("Final load factor");
+    rollers            = prm.get("Grips") == "rollers";
+    stop_at_separation = prm.get_bool("Stop at separation");
     prm.leave_subsection();
 
     check_entry(width > 0., "Geometry/Width", width, "> 0 (m)");
@@ -98,6 +118,10 @@ namespace ljcz::Scenes
                 "Geometry/Interface height",
                 interface_height,
                 "a value strictly between 0 and Height (the interface must cross the body)");
+    check_entry(!rollers || rotation == 0.,
+                "Geometry/Rotation angle",
+                rotation * 180. / M_PI,
+                "0 with Loading/Grips = rollers");
     check_entry(final_load != 0., "Loading/Final load factor", final_load, "a value != 0 (m)");
     check_entry(grip_motion.norm() > 0., "Loading/Grip motion", prm.get("Loading/Grip motion"), "a non-zero direction");
     if (mesh_file.empty())
@@ -196,15 +220,55 @@ namespace ljcz::Scenes
     DirichletCondition<dim> bottom, top;
     bottom.boundary_id = 2;
     top.boundary_id    = 3;
-    bottom.components.fill(true);
-    top.components.fill(true);
     top.displacement = (grip_motion[0] * along_width + grip_motion[1] * along_height) /
                        grip_motion.norm();
-    description.dirichlet = {bottom, top};
+    if (rollers)
+      {
+        bottom.components[1] = top.components[1] = true;
+        top.displacement[0]                        = 0.;
+        DirichletCondition<dim> corners;
+        corners.components[0] = true;
+        corners.points.resize(2);
+        corners.points[1][1] = height;
+        if (dim == 3)
+          corners.components[2] = true;
+        description.dirichlet = {bottom, top, corners};
+      }
+    else
+      {
+        bottom.components.fill(true);
+        top.components.fill(true);
+        description.dirichlet = {bottom, top};
+      }
 
     LoadStage tension;
     tension.name   = "tension";
-    tension.target = final_load;
+    tension.target           = final_load;
+    tension.until_separation = stop_at_separation;
+
+    const auto peer_figures = [this](const RunResults<dim> &results, JsonObject &json) {
+      const double area = results.model.interface().totals(results.model.communicator()).area *
+                          results.thickness;
+      const CohesiveLaws::CohesiveLaw<dim> &law = results.model.cohesive_law();
+      // Uniaxial bar (nu = 0): u = H T / E + delta; the peak at delta = peak opening.
+      const double u_peak = height * law.tensile_strength() / results.model.material().youngs_modulus +
+                            law.peak_opening();
+      json.add_figure("peak_traction",
+                      results.peak_force / area,
+                      "Pa",
+                      law.tensile_strength(),
+                      "strength of the law (exact)");
+      json.add_figure("displacement_at_peak",
+                      results.displacement_at_peak,
+                      "m",
+                      u_peak,
+                      "H sigma / E + peak opening (exact)");
+      json.add_figure("dissipation_cohesive",
+                      results.final_state.dissipation_cohesive,
+                      "J",
+                      law.mode_I_fracture_energy() * area,
+                      "G x interface area (exact)");
+    };
 
     const auto figures = [this, along_width, along_height](const RunResults<dim> &results,
                                                            JsonObject            &json) {
@@ -247,10 +311,15 @@ namespace ljcz::Scenes
       json.add_figure("displacement_at_peak", results.displacement_at_peak, "m");
       json.add_figure("crack_ratio", results.final_state.crack_ratio, "-");
     };
+    if (flavor == Flavor::peer_bar)
+      return runner.run("peer bar", description, {tension}, peer_figures);
     return runner.run("mode I tension", description, {tension}, figures);
   }
 
   LJCZ_REGISTER_SCENE(ModeITension,
                       "mode I tension",
                       "block pulled apart across one cohesive interface (paper 4.2.1)")
+  LJCZ_REGISTER_SCENE(PeerBar,
+                      "peer bar",
+                      "the Mode-I bar an established implicit code was timed on (benchmarks.md 1)")
 } // namespace ljcz::Scenes

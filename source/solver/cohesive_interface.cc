@@ -149,6 +149,17 @@ namespace ljcz
 
 
   template <int dim>
+  double
+  CohesiveInterface<dim>::traction_work(MPI_Comm communicator) const
+  {
+    double work = 0.;
+    for (unsigned int p = 0; p < weights.size(); ++p)
+      work += weights[p] * (tractions[p] * jumps[p]);
+    return dealii::Utilities::MPI::sum(work, communicator);
+  }
+
+
+  template <int dim>
   bool
   CohesiveInterface<dim>::advances(MPI_Comm communicator) const
   {

@@ -427,8 +427,6 @@ namespace ljcz
     dealii::Vector<double> generalized(n_loads);
     S_cl.Tvmult(generalized, x);
     S_ll.vmult_add(generalized, lambda);
-    energy = 0.5 * (S_cc.matrix_norm_square(x) + 2. * (lambda * generalized) -
-                    S_ll.matrix_norm_square(lambda));
 
     // Cohesive part: B^T W T, and its share on prescribed dofs.
     std::vector<double> cohesive_load(n_loads, 0.);
@@ -457,10 +455,16 @@ namespace ljcz
       else
         {
           conjugates[k] = -generalized[k];
-          energy += loads[k] * conjugates[k];
           external += std::abs(loads[k]) * dg.traction_load(k).l2_norm();
         }
     scale = std::sqrt(scale) + external;
+
+    // As in SparseSystem: 0.5 u . K u = 0.5 (x . R + sum_k lambda_k conj_k - u . f_coh),
+    // the interior being in equilibrium exactly.
+    energy = x * r - dg.interface().traction_work(comm);
+    for (unsigned int k = 0; k < n_loads; ++k)
+      energy += loads[k] * conjugates[k];
+    energy *= 0.5;
     floor = 100. * std::numeric_limits<double>::epsilon() * S_norm * x.linfty_norm();
 
     if (!with_tangent)

@@ -32,8 +32,17 @@ namespace ljcz
   {
     DMUMPS_STRUC_C &id = data->id;
     id.comm_fortran    = static_cast<MUMPS_INT>(MPI_Comm_c2f(communicator));
+    initialize(1);
+  }
+
+
+  void
+  MumpsSchur::initialize(const int symmetry)
+  {
+    DMUMPS_STRUC_C &id = data->id;
+    id.comm_fortran    = static_cast<MUMPS_INT>(MPI_Comm_c2f(communicator));
     id.par             = 1;
-    id.sym             = 0;
+    id.sym             = symmetry;
     run(-1);
     icntl(id, 1) = -1;
     icntl(id, 2) = -1;
@@ -68,19 +77,43 @@ namespace ljcz
                         const std::vector<double> &values,
                         const std::vector<int>    &schur)
   {
+    try
+      {
+        return factorize_once(n, rows, columns, values, schur);
+      }
+    catch (const dealii::ExceptionBase &)
+      {
+        // Not positive definite after all (a part held by nothing): general LU.
+        data->id.job = -2;
+        dmumps_c(&data->id);
+        initialize(0);
+        return factorize_once(n, rows, columns, values, schur);
+      }
+  }
+
+
+  std::vector<double>
+  MumpsSchur::factorize_once(const unsigned int         n,
+                             const std::vector<int>    &rows,
+                             const std::vector<int>    &columns,
+                             const std::vector<double> &values,
+                             const std::vector<int>    &schur)
+  {
     int rank = 0;
     MPI_Comm_rank(communicator, &rank);
     DMUMPS_STRUC_C &id = data->id;
     if (rank == 0)
       {
-        data->rows.resize(rows.size());
-        data->columns.resize(columns.size());
+        data->rows.clear();
+        data->columns.clear();
+        data->values.clear();
         for (unsigned int k = 0; k < rows.size(); ++k)
-          {
-            data->rows[k]    = rows[k] + 1;
-            data->columns[k] = columns[k] + 1;
-          }
-        data->values = values;
+          if (id.sym == 0 || rows[k] >= columns[k])
+            {
+              data->rows.push_back(rows[k] + 1);
+              data->columns.push_back(columns[k] + 1);
+              data->values.push_back(values[k]);
+            }
         data->schur.resize(schur.size());
         for (unsigned int k = 0; k < schur.size(); ++k)
           data->schur[k] = schur[k] + 1;
@@ -104,6 +137,14 @@ namespace ljcz
     icntl(id, 14) = 60;
     run(4);
     data->factorized = true;
+    if (rank == 0 && id.sym != 0)
+      {
+        // Only the lower triangle (by rows) is returned for symmetric matrices.
+        const unsigned int n_s = schur.size();
+        for (unsigned int i = 0; i < n_s; ++i)
+          for (unsigned int j = i + 1; j < n_s; ++j)
+            data->complement[i * n_s + j] = data->complement[j * n_s + i];
+      }
     return rank == 0 ? data->complement : std::vector<double>();
   }
 

@@ -75,7 +75,6 @@ namespace ljcz
     cohesive_force.compress(dealii::VectorOperation::add);
 
     dg.bulk_matrix().vmult(internal_force, u);
-    energy = 0.5 * (u * internal_force);
     internal_force += cohesive_force;
 
     r = internal_force;
@@ -97,6 +96,14 @@ namespace ljcz
       r[dof.index] = 0.;
     r.compress(dealii::VectorOperation::insert);
     scale = std::sqrt(scale) + external;
+
+    // 0.5 u . K u through u . f_int = x . R + sum_k lambda_k conj_k, exactly: the
+    // conjugate forces are accurate, while u . K u sums the large penalty terms of
+    // the bonded faces, which cancel.
+    energy = x * r - dg.interface().traction_work(dg.communicator());
+    for (unsigned int k = 0; k < n_loads; ++k)
+      energy += loads[k] * conjugates[k];
+    energy *= 0.5;
 
     if (with_tangent)
       {

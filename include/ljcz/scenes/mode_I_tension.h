@@ -24,6 +24,16 @@ namespace ljcz::Scenes
     bool
     run() override;
 
+  protected:
+    /// The paper's test, or the peer code's bar (benchmarks.md section 1).
+    enum class Flavor
+    {
+      paper_test,
+      peer_bar
+    };
+
+    ModeITension(dealii::ParameterHandler &prm, Flavor flavor);
+
   private:
     template <int dim>
     bool
@@ -34,10 +44,27 @@ namespace ljcz::Scenes
     dealii::Tensor<1, 2>  grip_motion;
     unsigned int          cells_x, cells_y, cells_z;
     std::string           mesh_file;
+    bool                  rollers;
+    bool                  stop_at_separation;
+    Flavor                flavor;
     double                input_strength, input_energy;
 
     std::unique_ptr<MeshedRun<2>> runner_2d;
     std::unique_ptr<MeshedRun<3>> runner_3d;
+  };
+
+
+  /**
+   * Scene "peer bar" (benchmarks.md section 1): the Mode-I block as the bar that an
+   * established implicit code was measured on, with rollers instead of clamped grips
+   * and figures against the bar's exact solution instead of the paper's.
+   */
+  class PeerBar : public ModeITension
+  {
+  public:
+    explicit PeerBar(dealii::ParameterHandler &prm)
+      : ModeITension(prm, Flavor::peer_bar)
+    {}
   };
 } // namespace ljcz::Scenes
 

@@ -118,6 +118,11 @@ namespace ljcz
     bool
     advances(MPI_Comm communicator) const;
 
+    /// The integral of traction . jump at the last evaluation, over all ranks: the work
+    /// the cohesive forces do on the current displacement, u . f_cohesive.
+    double
+    traction_work(MPI_Comm communicator) const;
+
     /// Integrals at the last evaluated (trial) state, summed over all ranks.
     InterfaceTotals
     totals(MPI_Comm communicator) const;

@@ -47,6 +47,17 @@ namespace ljcz
     void
     run(int job);
 
+    /// Start a MUMPS instance: symmetry 1 = positive definite, 0 = general.
+    void
+    initialize(int symmetry);
+
+    std::vector<double>
+    factorize_once(unsigned int               n,
+                   const std::vector<int>    &rows,
+                   const std::vector<int>    &columns,
+                   const std::vector<double> &values,
+                   const std::vector<int>    &schur);
+
     MPI_Comm              communicator;
     std::unique_ptr<Data> data;
   };
