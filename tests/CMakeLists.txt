@@ -46,3 +46,11 @@ add_test(NAME scene_peer_bar
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_peer_bar.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/peer_bar_bilinear.prm)
 set_tests_properties(scene_peer_bar PROPERTIES LABELS "scene;condensation")
+add_test(NAME scene_mode_II
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_mode_II.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)
+set_tests_properties(scene_mode_II PROPERTIES LABELS "scene;friction")
+add_test(NAME scene_direct_shear
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_direct_shear.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/direct_shear.prm)
+set_tests_properties(scene_direct_shear PROPERTIES LABELS "scene;friction")

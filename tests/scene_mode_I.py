@@ -11,8 +11,11 @@ Runs the shipped prm (10 x 20 cells) to complete separation and checks the physi
   0.5 % covers the work of the traction jump at the cut-off);
 - energy balance better than 1 % (trapezoidal external work, second order in the step);
 - the run ends by complete separation, history.csv has the documented columns and
-  only finite numbers.
+  only finite numbers, the ParaView files are there under the documented names;
+- the same block in 3D (4 x 8 x 2 hexahedra, 5 cm deep): peak and dissipation as in 2D.
 """
+
+import os
 
 import sys
 import tempfile
@@ -32,7 +35,8 @@ def main():
 
         checks.check(summary["converged"] and "separation" in summary["message"],
                      "ends by complete separation: %s" % summary["message"])
-        checks.check(header == t.HISTORY_COLUMNS, "history.csv columns as in outputs.md")
+        checks.check(header[:len(t.HISTORY_COLUMNS)] == t.HISTORY_COLUMNS,
+                     "history.csv starts with the columns of outputs.md")
         checks.check(t.all_finite(rows), "history.csv holds finite numbers only")
         error = figures["peak_traction"]["relative_error"]
         checks.check(abs(error) <= 1e-3, "peak traction vs sigma_t: %.3e (limit 1e-3)" % error)
@@ -45,6 +49,24 @@ def main():
         checks.check(rows[-1][5] == 1.0, "crack ratio ends at 1")
         mean_iterations = summary["newton_iterations"] / summary["steps"]
         checks.check(mean_iterations <= 5., "%.2f Newton iterations per step (limit 5)" % mean_iterations)
+        for name in ("solution.pvd", "solution-0000.pvtu", "interface.pvd", "interface-0000.pvtu"):
+            checks.check(os.path.isfile(os.path.join(output, name)), "field output " + name)
+        checks.check('file="solution-0000.pvtu"' in open(os.path.join(output, "solution.pvd")).read(),
+                     "solution.pvd points at solution-0000.pvtu")
+
+        prm, output = t.write_prm(base, tmp, "mode-I-3d", "set Dimension = 3\nsubsection Geometry\n"
+                                  " set Thickness = 0.05\n set Cells along width = 4\n"
+                                  " set Cells along height = 8\n set Cells along thickness = 2\nend")
+        result = t.run(ljcz, prm)
+        checks.check(result.returncode == 0, "3D: exit code %d (%s)" % (result.returncode, result.stderr.strip()))
+        summary, _, rows = t.read_outputs(output)
+        figures = summary["figures"]
+        checks.check(summary["converged"], "3D: " + summary["message"])
+        error = figures["peak_traction"]["relative_error"]
+        checks.check(abs(error) <= 1e-3, "3D: peak traction vs sigma_t: %.3e (limit 1e-3)" % error)
+        error = figures["dissipation_cohesive"]["relative_error"]
+        checks.check(abs(error) <= 5e-3, "3D: cohesive dissipation vs G_I x area: %.3e" % error)
+        checks.check(summary["energy_balance_error"] <= 1e-2, "3D: energy balance %.3e" % summary["energy_balance_error"])
     return checks.report()
 
 

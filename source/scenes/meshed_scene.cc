@@ -126,7 +126,8 @@ namespace ljcz::Scenes
                                   solver.peak_force(),
                                   solver.displacement_at_peak(),
                                   solver.current(),
-                                  dim == 2 ? dg->description().thickness : 1.};
+                                  dim == 2 ? dg->description().thickness : 1.,
+                                  solver.forces_at_peak()};
     JsonObject summary = solver.summary(scene, finished);
     JsonObject scene_figures;
     figures(results, scene_figures);

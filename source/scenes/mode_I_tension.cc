@@ -214,6 +214,7 @@ namespace ljcz::Scenes
 
     ModelDescription<dim> description;
     description.thickness   = thickness;
+    description.load_names  = {"grip"};
     description.is_cohesive = [this, tolerance, height_of](const auto &cell, const unsigned int f) {
       return std::abs(height_of(cell->face(f)->center()) - interface_height) < tolerance;
     };

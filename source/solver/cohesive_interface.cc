@@ -167,7 +167,8 @@ namespace ljcz
     for (unsigned int p = 0; p < weights.size() && !advanced; ++p)
       advanced = trial[p].broken != committed[p].broken ||
                  trial[p].max_opening > committed[p].max_opening ||
-                 trial[p].max_slip > committed[p].max_slip;
+                 trial[p].max_slip > committed[p].max_slip ||
+                 trial[p].dissipation_friction > committed[p].dissipation_friction;
     return dealii::Utilities::MPI::logical_or(advanced, communicator);
   }
 
@@ -211,32 +212,65 @@ namespace ljcz
 
 
   template <int dim>
-  std::pair<unsigned int, double>
-  CohesiveInterface<dim>::largest_opening(MPI_Comm communicator) const
+  std::pair<unsigned int, dealii::Tensor<1, dim>>
+  CohesiveInterface<dim>::largest_jump(const bool slip, MPI_Comm communicator) const
   {
+    const auto measure = [slip](const dealii::Tensor<1, dim> &jump) {
+      if (!slip)
+        return jump[0];
+      double s = 0.;
+      for (unsigned int d = 1; d < dim; ++d)
+        s += jump[d] * jump[d];
+      return std::sqrt(s);
+    };
     double       largest = -std::numeric_limits<double>::max();
     unsigned int where   = dealii::numbers::invalid_unsigned_int;
     for (unsigned int p = 0; p < weights.size(); ++p)
-      if (!trial[p].broken && jumps[p][0] > largest)
+      if (!trial[p].broken && measure(jumps[p]) > largest)
         {
-          largest = jumps[p][0];
+          largest = measure(jumps[p]);
           where   = global_offset + p;
         }
     const double overall = dealii::Utilities::MPI::max(largest, communicator);
-    // Ties (a uniform opening): the lowest global number wins, on every rank alike.
+    // Ties (a uniform interface): the lowest global number wins, on every rank alike.
     const unsigned int chosen = dealii::Utilities::MPI::min(
       largest == overall ? where : dealii::numbers::invalid_unsigned_int, communicator);
-    return {chosen, overall};
+
+    dealii::Tensor<1, dim> direction;
+    if (chosen == dealii::numbers::invalid_unsigned_int)
+      return {chosen, direction};
+    if (chosen >= global_offset && chosen < global_offset + weights.size())
+      {
+        const dealii::Tensor<1, dim> &jump = jumps[chosen - global_offset];
+        if (!slip)
+          direction[0] = 1.;
+        else
+          {
+            for (unsigned int d = 1; d < dim; ++d)
+              direction[d] = jump[d];
+            if (direction.norm() > 0.)
+              direction /= direction.norm();
+            else
+              direction[1] = 1.;
+          }
+      }
+    for (unsigned int d = 0; d < dim; ++d)
+      direction[d] = dealii::Utilities::MPI::sum(direction[d], communicator);
+    return {chosen, direction};
   }
 
 
   template <int dim>
   double
-  CohesiveInterface<dim>::opening(const unsigned int point, MPI_Comm communicator) const
+  CohesiveInterface<dim>::jump_along(const unsigned int            point,
+                                     const dealii::Tensor<1, dim> &direction,
+                                     MPI_Comm                      communicator) const
   {
     const bool mine = point >= global_offset && point < global_offset + weights.size();
-    return dealii::Utilities::MPI::sum(mine ? jumps[point - global_offset][0] : 0., communicator);
+    return dealii::Utilities::MPI::sum(mine ? jumps[point - global_offset] * direction : 0.,
+                                       communicator);
   }
+
 
   template class CohesiveInterface<2>;
   template class CohesiveInterface<3>;

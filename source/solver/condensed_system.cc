@@ -99,7 +99,7 @@ namespace ljcz
     work_s.reinit(n_points * dim);
     q.assign(n_loads, VectorType(n_c));
     conjugates.assign(n_loads, 0.);
-    lift_stiffness.assign(n_loads, 0.);
+    lift_stiffness.assign(n_loads, std::vector<double>(n_loads, 0.));
     dg.initialize_vector(u_ghosted, true);
   }
 
@@ -500,7 +500,8 @@ namespace ljcz
       {
         for (unsigned int i = 0; i < n_c; ++i)
           q[k][i] = S_cl(i, k);
-        lift_stiffness[k] = S_ll(k, k);
+        for (unsigned int j = 0; j < n_loads; ++j)
+          lift_stiffness[j][k] = S_ll(j, k);
         for (unsigned int p = 0; p < n_points; ++p)
           {
             dealii::Tensor<1, dim> jump_rate, force_rate;
@@ -511,7 +512,9 @@ namespace ljcz
             for (unsigned int a = 0; a < dim; ++a)
               for (unsigned int b = 0; b < dim; ++b)
                 force_rate[a] += point_weights[p] * tangents[(p * dim + a) * dim + b] * jump_rate[b];
-            lift_stiffness[k] += jump_rate * force_rate;
+            for (unsigned int j = 0; j < n_loads; ++j)
+              for (unsigned int d = 0; d < dim; ++d)
+                lift_stiffness[j][k] += B_g(p * dim + d, j) * force_rate[d];
             for (unsigned int j = 0; j < n_fd; ++j)
               {
                 const DofSource &source = point_sources[p * n_fd + j];
@@ -640,14 +643,14 @@ namespace ljcz
 
   template <int dim>
   void
-  CondensedSystem<dim>::conjugate_derivatives(const unsigned int load,
-                                              VectorType        &gradient,
-                                              double            &d_lambda) const
+  CondensedSystem<dim>::conjugate_derivatives(const unsigned int   load,
+                                              VectorType          &gradient,
+                                              std::vector<double> &d_loads) const
   {
     if (dg.is_displacement_load(load))
       {
         gradient = q[load];
-        d_lambda = lift_stiffness[load];
+        d_loads  = lift_stiffness[load];
       }
     else
       {
@@ -655,23 +658,26 @@ namespace ljcz
         gradient.reinit(interface_dofs.size());
         for (unsigned int i = 0; i < interface_dofs.size(); ++i)
           gradient[i] = -S_cl(i, load);
-        d_lambda = -S_ll(load, load);
+        d_loads.resize(n_loads);
+        for (unsigned int j = 0; j < n_loads; ++j)
+          d_loads[j] = -S_ll(load, j);
       }
   }
 
 
   template <int dim>
   void
-  CondensedSystem<dim>::jump_functional(const unsigned int   point,
-                                        VectorType          &a,
-                                        std::vector<double> &b) const
+  CondensedSystem<dim>::jump_functional(const unsigned int            point,
+                                        const dealii::Tensor<1, dim> &direction,
+                                        VectorType                   &a,
+                                        std::vector<double>          &b) const
   {
     a.reinit(interface_dofs.size());
     b.assign(n_loads, 0.);
     for (unsigned int j = 0; j < n_fd; ++j)
       {
         const DofSource &source = point_sources[point * n_fd + j];
-        const double     weight = point_basis[point * n_fd + j][0];
+        const double     weight = point_basis[point * n_fd + j] * direction;
         if (source.slot >= 0)
           a[source.slot] += weight;
         else

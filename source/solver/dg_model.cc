@@ -238,12 +238,18 @@ namespace ljcz
   void
   DGModel<dim>::locate_constrained_dofs()
   {
-    displacement_load.assign(model.n_loads, false);
+    // A load factor is a displacement load unless it scales tractions; conditions that
+    // hold dofs at zero do not depend on their load factor at all.
+    displacement_load.assign(model.n_loads, true);
+    for (const auto &condition : model.tractions)
+      displacement_load[condition.load] = false;
     for (const auto &condition : model.dirichlet)
       {
         AssertThrow(condition.load < model.n_loads,
                     dealii::ExcMessage("internal: Dirichlet condition on an undeclared load"));
-        displacement_load[condition.load] = true;
+        AssertThrow(condition.displacement.norm() == 0. || displacement_load[condition.load],
+                    dealii::ExcMessage("internal: a load factor scales both a traction and a "
+                                       "prescribed displacement"));
       }
 
     const std::vector<dealii::Point<dim>> &unit_points = fe.get_unit_support_points();
@@ -255,11 +261,18 @@ namespace ljcz
     const auto constrain = [&](const dealii::types::global_dof_index index,
                                const unsigned int                    load,
                                const double                          value) {
+      // A dof held at zero is held whatever the load factor: conditions agree if both
+      // hold it, or both move it with the same load and value.
       const auto existing = found.find(index);
-      AssertThrow(existing == found.end() ||
-                    (existing->second.load == load && existing->second.value == value),
-                  dealii::ExcMessage("two Dirichlet conditions prescribe different values at one "
-                                     "point (check the boundary parts of the scene)"));
+      if (existing != found.end())
+        {
+          const ConstrainedDof &other = existing->second;
+          AssertThrow((other.value == 0. && value == 0.) ||
+                        (other.load == load && other.value == value),
+                      dealii::ExcMessage("two Dirichlet conditions prescribe different values at "
+                                         "one point (check the boundary parts of the scene)"));
+          return;
+        }
       found[index] = {index, load, value};
     };
 
@@ -317,12 +330,7 @@ namespace ljcz
     tractions.resize(model.n_loads);
     for (auto &vector : tractions)
       vector.reinit(owned, mpi_communicator);
-    for (const auto &condition : model.tractions)
-      {
-        AssertThrow(condition.load < model.n_loads && !displacement_load[condition.load],
-                    dealii::ExcMessage("internal: a load factor scales both a traction and a "
-                                       "prescribed displacement"));
-      }
+    loaded_areas.assign(model.n_loads, 0.);
     if (model.tractions.empty())
       return;
 
@@ -343,6 +351,8 @@ namespace ljcz
                   fe_face.reinit(cell, f);
                   local = 0.;
                   for (const unsigned int q : fe_face.quadrature_point_indices())
+                    loaded_areas[condition.load] += condition.traction.norm() * fe_face.JxW(q);
+                  for (const unsigned int q : fe_face.quadrature_point_indices())
                     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
                       local[i] += condition.traction * fe_face[displacement].value(i, q) *
                                   fe_face.JxW(q);
@@ -351,6 +361,8 @@ namespace ljcz
                 }
     for (auto &vector : tractions)
       vector.compress(dealii::VectorOperation::add);
+    for (double &area : loaded_areas)
+      area = dealii::Utilities::MPI::sum(area, mpi_communicator);
   }
 
 
@@ -443,6 +455,13 @@ namespace ljcz
   DGModel<dim>::traction_load(const unsigned int load) const
   {
     return tractions[load];
+  }
+
+  template <int dim>
+  double
+  DGModel<dim>::traction_area(const unsigned int load) const
+  {
+    return displacement_load[load] || loaded_areas[load] == 0. ? 1. : loaded_areas[load];
   }
 
   template <int dim>

@@ -128,7 +128,24 @@ namespace ljcz
     data_out.add_data_vector(displacement, stress);
     data_out.add_data_vector(damage, "damage", dealii::DataOut<dim>::type_cell_data);
     data_out.build_patches(dg.mapping(), dg.finite_element().degree);
-    data_out.write_vtu_with_pvtu_record(directory + "/", "solution", index, dg.communicator(), 4, 0);
+    // outputs.md names the records solution-NNNN.pvtu (deal.II's own helper would
+    // write solution_NNNN): one piece per rank and the record on rank 0.
+    const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(dg.communicator());
+    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(dg.communicator());
+    const std::string  name    = numbered("solution", index);
+    const auto piece = [&](const unsigned int r) {
+      return name + "." + dealii::Utilities::int_to_string(r, 4) + ".vtu";
+    };
+    std::ofstream vtu(directory + "/" + piece(rank));
+    data_out.write_vtu(vtu);
+    if (rank == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          pieces.push_back(piece(r));
+        std::ofstream record(directory + "/" + name + ".pvtu");
+        data_out.write_pvtu_record(record, pieces);
+      }
   }
 
 

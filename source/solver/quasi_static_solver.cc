@@ -60,10 +60,22 @@ namespace ljcz
     loads.assign(dg.description().n_loads, 0.);
     loads_committed      = loads;
     conjugates_committed = loads;
+    // After the fixed columns, each load factor and its conjugate, named by the scene.
+    std::vector<std::string> columns = history_columns;
+    const ModelDescription<dim> &description = dg.description();
+    for (unsigned int k = 0; k < description.n_loads; ++k)
+      {
+        const std::string name = k < description.load_names.size() ? description.load_names[k] :
+                                                                      "load_" + std::to_string(k);
+        if (dg.is_displacement_load(k))
+          columns.insert(columns.end(), {name + "_displacement", name + "_force"});
+        else
+          columns.insert(columns.end(), {name + "_traction", name + "_displacement"});
+      }
     if (dealii::Utilities::MPI::this_mpi_process(dg.communicator()) == 0)
       {
-        history = std::make_unique<CsvWriter>(directory + "/history.csv", history_columns);
-        history->write_row(std::vector<double>(history_columns.size(), 0.));
+        history = std::make_unique<CsvWriter>(directory + "/history.csv", columns);
+        history->write_row(std::vector<double>(columns.size(), 0.));
       }
   }
 
@@ -78,36 +90,67 @@ namespace ljcz
 
   template <int dim, class System>
   void
-  QuasiStaticSolver<dim, System>::conjugate_pair(const LoadStage &stage,
-                                                 const double     factor,
-                                                 const double     conjugate,
-                                                 double          &P,
-                                                 double          &Q) const
+  QuasiStaticSolver<dim, System>::conjugate_pairs(const std::vector<double> &factors,
+                                                  const std::vector<double> &conjugates,
+                                                  std::vector<double>       &P,
+                                                  std::vector<double>       &Q) const
   {
-    const bool displacement_load = dg.is_displacement_load(stage.load);
-    P                            = displacement_load ? factor : conjugate;
-    Q                            = displacement_load ? conjugate : factor;
+    P.resize(factors.size());
+    Q.resize(factors.size());
+    for (unsigned int j = 0; j < factors.size(); ++j)
+      {
+        const bool displacement_load = dg.is_displacement_load(j);
+        P[j]                         = displacement_load ? factors[j] : conjugates[j];
+        Q[j]                         = displacement_load ? conjugates[j] : factors[j];
+      }
   }
 
 
   template <int dim, class System>
   double
-  QuasiStaticSolver<dim, System>::constraint_value(const LoadStage      &stage,
-                                                   const StepConstraint &constraint) const
+  QuasiStaticSolver<dim, System>::released_energy(const std::vector<double> &P0,
+                                                  const std::vector<double> &Q0,
+                                                  const std::vector<double> &P,
+                                                  const std::vector<double> &Q) const
+  {
+    // Gutierrez (2004), summed over all load factors: for secant unloading and a linear
+    // bulk, the energy a step dissipates.
+    double released = 0.;
+    for (unsigned int j = 0; j < P.size(); ++j)
+      released += 0.5 * (Q0[j] * (P[j] - P0[j]) - P0[j] * (Q[j] - Q0[j]));
+    return released;
+  }
+
+
+  template <int dim, class System>
+  std::vector<double>
+  QuasiStaticSolver<dim, System>::current_conjugates() const
+  {
+    std::vector<double> conjugates(loads.size());
+    for (unsigned int j = 0; j < loads.size(); ++j)
+      conjugates[j] = system.conjugate(j);
+    return conjugates;
+  }
+
+
+  template <int dim, class System>
+  double
+  QuasiStaticSolver<dim, System>::constraint_value(const StepConstraint &constraint) const
   {
     switch (constraint.control)
       {
         case Control::displacement:
           return 0.;
+        case Control::force:
+          return system.conjugate(constraint.bordered_load) - constraint.target_force;
         case Control::opening:
-          return dg.interface().opening(constraint.point, dg.communicator()) -
+          return dg.interface().jump_along(constraint.point, constraint.direction, dg.communicator()) -
                  constraint.start_opening - constraint.increment;
         case Control::dissipation:
           {
-            double P = 0., Q = 0.;
-            conjugate_pair(stage, loads[stage.load], system.conjugate(stage.load), P, Q);
-            return 0.5 * (constraint.start_Q * (P - constraint.start_P) -
-                          constraint.start_P * (Q - constraint.start_Q)) -
+            std::vector<double> P, Q;
+            conjugate_pairs(loads, current_conjugates(), P, Q);
+            return released_energy(constraint.start_P, constraint.start_Q, P, Q) -
                    constraint.increment;
           }
       }
@@ -116,32 +159,66 @@ namespace ljcz
 
 
   template <int dim, class System>
-  void
-  QuasiStaticSolver<dim, System>::linearize_constraint(const LoadStage      &stage,
-                                                       const StepConstraint &constraint,
-                                                       VectorType           &a,
-                                                       double               &b) const
+  double
+  QuasiStaticSolver<dim, System>::constraint_tolerance(const StepConstraint &constraint) const
   {
-    const unsigned int k = stage.load;
+    // The constraint only sizes the step: 1e-6 of the increment is plenty, and the
+    // terms it is made of carry round-off (the reaction to about 1e-10), which for the
+    // energy constraint are much larger than the increment.
+    double magnitude = 0.;
+    if (constraint.control == Control::force)
+      return newton.residual_tolerance * std::abs(constraint.target_force) +
+             1e-10 * std::abs(system.conjugate(constraint.bordered_load));
+    if (constraint.control == Control::opening)
+      magnitude = std::abs(
+        dg.interface().jump_along(constraint.point, constraint.direction, dg.communicator()));
+    else if (constraint.control == Control::dissipation)
+      {
+        std::vector<double> P, Q;
+        conjugate_pairs(loads, current_conjugates(), P, Q);
+        for (unsigned int j = 0; j < P.size(); ++j)
+          magnitude += std::abs(constraint.start_Q[j] * P[j]) + std::abs(constraint.start_P[j] * Q[j]);
+      }
+    return 1e-6 * std::abs(constraint.increment) + 1e-10 * magnitude;
+  }
+
+
+  template <int dim, class System>
+  void
+  QuasiStaticSolver<dim, System>::linearize_constraint(const StepConstraint &constraint,
+                                                       VectorType           &a,
+                                                       std::vector<double>  &b) const
+  {
+    b.assign(loads.size(), 0.);
     if (constraint.control == Control::opening)
       {
         a = constraint.opening_gradient;
-        b = constraint.opening_load_weights[k];
+        b = constraint.opening_load_weights;
         return;
       }
-    double d_lambda = 0.;
-    system.conjugate_derivatives(k, a, d_lambda);
-    if (dg.is_displacement_load(k))
+    if (constraint.control == Control::force)
       {
-        // g = (Q0 (lambda - lambda0) - lambda0 (F - F0)) / 2
-        a *= -0.5 * constraint.start_P;
-        b = 0.5 * constraint.start_Q - 0.5 * constraint.start_P * d_lambda;
+        system.conjugate_derivatives(constraint.bordered_load, a, b);
+        return;
       }
-    else
+    // g = sum_j (Q0_j (P_j - P0_j) - P0_j (Q_j - Q0_j)) / 2 - increment; P_j is the load
+    // factor (displacement loads) or the conjugate (tractions), Q_j the other one.
+    a = 0.;
+    VectorType          gradient = a;
+    std::vector<double> d_conjugate;
+    for (unsigned int j = 0; j < loads.size(); ++j)
       {
-        // g = (lambda0 (d - d0) - d0 (lambda - lambda0)) / 2
-        a *= 0.5 * constraint.start_Q;
-        b = -0.5 * constraint.start_P + 0.5 * constraint.start_Q * d_lambda;
+        const double P0 = constraint.start_P[j], Q0 = constraint.start_Q[j];
+        if (P0 == 0. && Q0 == 0.)
+          continue;
+        system.conjugate_derivatives(j, gradient, d_conjugate);
+        // d g / d conjugate_j and d g / d factor_j:
+        const double by_conjugate = dg.is_displacement_load(j) ? -0.5 * P0 : 0.5 * Q0;
+        const double by_factor    = dg.is_displacement_load(j) ? 0.5 * Q0 : -0.5 * P0;
+        a.add(by_conjugate, gradient);
+        for (unsigned int m = 0; m < b.size(); ++m)
+          b[m] += by_conjugate * d_conjugate[m];
+        b[j] += by_factor;
       }
   }
 
@@ -152,10 +229,24 @@ namespace ljcz
                                               StepConstraint  &constraint,
                                               unsigned int    &iterations)
   {
-    const unsigned int k = stage.load;
-    loads                = loads_committed;
+    // The load factors that are unknowns of this step, each with its constraint: the
+    // stage's own under path following, a servo load under its force.
+    std::vector<StepConstraint> borders;
+    loads = loads_committed;
     if (constraint.control == Control::displacement)
-      loads[k] += constraint.increment;
+      loads[stage.load] += constraint.increment;
+    else
+      borders.push_back(constraint);
+    if (stage.servo_load != dealii::numbers::invalid_unsigned_int)
+      {
+        StepConstraint servo;
+        servo.control       = Control::force;
+        servo.bordered_load = stage.servo_load;
+        servo.target_force  = stage.servo_force / (dim == 2 ? dg.description().thickness : 1.);
+        borders.push_back(servo);
+      }
+    const unsigned int n_b = borders.size();
+
     x = x_committed;
     {
       dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
@@ -163,32 +254,53 @@ namespace ljcz
     }
     tangent_current = false;
 
-    const bool bordered = constraint.control != Control::displacement;
-    VectorType trial, rhs, dx_load, a;
+    VectorType trial, rhs, a;
     system.initialize_vector(trial);
     system.initialize_vector(rhs);
-    system.initialize_vector(dx_load);
     system.initialize_vector(a);
-    const double g_scale = std::abs(constraint.increment);
-    const auto   merit   = [&](const double residual, const double g, const double scale) {
-      const double r = residual / scale, c = bordered ? g / g_scale : 0.;
-      return r * r + c * c;
+    std::vector<VectorType> dx_load(n_b), gradients(n_b);
+    for (unsigned int i = 0; i < n_b; ++i)
+      {
+        system.initialize_vector(dx_load[i]);
+        system.initialize_vector(gradients[i]);
+      }
+    std::vector<double> g(n_b), g_scale(n_b);
+    for (unsigned int i = 0; i < n_b; ++i)
+      g_scale[i] = borders[i].control == Control::force ?
+                     std::max(std::abs(borders[i].target_force), 1e-300) :
+                     std::abs(borders[i].increment);
+    const auto constraint_values = [&]() {
+      for (unsigned int i = 0; i < n_b; ++i)
+        g[i] = constraint_value(borders[i]);
+    };
+    const auto merit = [&](const double residual, const double scale) {
+      double value = (residual / scale) * (residual / scale);
+      for (unsigned int i = 0; i < n_b; ++i)
+        value += (g[i] / g_scale[i]) * (g[i] / g_scale[i]);
+      return value;
     };
 
     for (unsigned int it = 0;; ++it)
       {
         last_residual      = residual_norm();
         const double scale = std::max(system.force_scale(), 1e-3 * largest_scale);
-        const double g     = constraint_value(stage, constraint);
+        constraint_values();
+        bool constraints_met = true;
+        for (unsigned int i = 0; i < n_b; ++i)
+          constraints_met &= std::isfinite(g[i]) &&
+                             std::abs(g[i]) <= constraint_tolerance(borders[i]);
         if (newton.verbose)
-          pcout << "      iteration " << it << "  |R| = " << scientific(last_residual)
-                << "  |R|/scale = " << scientific(last_residual / scale)
-                << (bordered ? "  |g|/increment = " + scientific(std::abs(g) / g_scale) : "")
-                << std::endl;
-        if (!std::isfinite(last_residual) || !std::isfinite(g))
+          {
+            pcout << "      iteration " << it << "  |R| = " << scientific(last_residual)
+                  << "  |R|/scale = " << scientific(last_residual / scale);
+            for (unsigned int i = 0; i < n_b; ++i)
+              pcout << "  |g" << i << "| = " << scientific(std::abs(g[i]) / g_scale[i]);
+            pcout << std::endl;
+          }
+        if (!std::isfinite(last_residual))
           return false;
-        if (last_residual <= std::max(newton.residual_tolerance * scale, system.roundoff_floor()) &&
-            std::abs(g) <= newton.residual_tolerance * g_scale)
+        if (constraints_met &&
+            last_residual <= std::max(newton.residual_tolerance * scale, system.roundoff_floor()))
           {
             iterations      = it;
             tangent_current = true;
@@ -198,48 +310,72 @@ namespace ljcz
         if (it == newton.max_iterations)
           return false;
 
-        // Bordered solve, one factorisation: K dx1 = -R, K dx2 = -q, then the load
-        // increment from the linearised constraint g + a . dx + b dlambda = 0.
+        // Bordered solve, one factorisation: K dx1 = -R and K dx_i = -q_i for every
+        // unknown load factor, then their increments from the linearised constraints
+        // g_i + a_i . dx + sum_j b_ij dlambda_j = 0.
         rhs = system.residual();
         rhs *= -1.;
-        double d_lambda = 0.;
         {
           dealii::TimerOutput::Scope scope(timers, "linear solve");
           system.solve(rhs, dx);
-          if (bordered)
+          for (unsigned int i = 0; i < n_b; ++i)
             {
-              rhs = system.load_derivative(k);
+              rhs = system.load_derivative(borders[i].bordered_load);
               rhs *= -1.;
-              system.solve(rhs, dx_load);
+              system.solve(rhs, dx_load[i]);
             }
         }
-        if (bordered)
+        std::vector<double> d_lambda(n_b, 0.);
+        if (n_b > 0)
           {
-            double b = 0.;
-            linearize_constraint(stage, constraint, a, b);
-            const double denominator = a * dx_load + b;
-            if (!(std::abs(denominator) > 0.))
-              return false;
-            d_lambda = -(g + a * dx) / denominator;
-            dx.add(d_lambda, dx_load);
+            dealii::FullMatrix<double> M(n_b, n_b);
+            dealii::Vector<double>     right(n_b), solution(n_b);
+            std::vector<double>        b;
+            for (unsigned int i = 0; i < n_b; ++i)
+              {
+                linearize_constraint(borders[i], a, b);
+                right[i] = -(g[i] + a * dx);
+                for (unsigned int j = 0; j < n_b; ++j)
+                  M(i, j) = a * dx_load[j] + b[borders[j].bordered_load];
+              }
+            if (n_b == 1)
+              {
+                if (!(std::abs(M(0, 0)) > 0.))
+                  return false;
+                solution[0] = right[0] / M(0, 0);
+              }
+            else
+              {
+                if (!(std::abs(M.determinant()) > 0.))
+                  return false;
+                M.gauss_jordan();
+                M.vmult(solution, right);
+              }
+            for (unsigned int i = 0; i < n_b; ++i)
+              {
+                d_lambda[i] = solution[i];
+                dx.add(d_lambda[i], dx_load[i]);
+              }
           }
 
-        // Backtracking line search on the residual (and the constraint).
-        const double start  = merit(last_residual, g, scale);
-        const double load_0 = loads[k];
-        double       alpha  = 1.;
+        // Backtracking line search on the residual (and the constraints).
+        const double        start = merit(last_residual, scale);
+        std::vector<double> start_loads(n_b);
+        for (unsigned int i = 0; i < n_b; ++i)
+          start_loads[i] = loads[borders[i].bordered_load];
+        double alpha = 1.;
         for (unsigned int search = 0;; ++search)
           {
             trial = x;
             trial.add(alpha, dx);
-            loads[k] = load_0 + alpha * d_lambda;
+            for (unsigned int i = 0; i < n_b; ++i)
+              loads[borders[i].bordered_load] = start_loads[i] + alpha * d_lambda[i];
             {
               dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
               system.evaluate(trial, loads, true);
             }
-            const double now =
-              merit(residual_norm(), constraint_value(stage, constraint), scale);
-            if (now < start || search == newton.line_search_steps)
+            constraint_values();
+            if (merit(residual_norm(), scale) < start || search == newton.line_search_steps)
               break;
             alpha *= 0.5;
           }
@@ -283,8 +419,9 @@ namespace ljcz
       }
     else
       {
-        figures.displacement = system.conjugate(k);
-        figures.force        = loads[k];
+        // Mean displacement along the traction, and the total applied force.
+        figures.displacement = system.conjugate(k) / dg.traction_area(k);
+        figures.force        = loads[k] * dg.traction_area(k) * thickness;
       }
     figures.crack_ratio          = totals.area > 0. ? totals.broken_area / totals.area : 0.;
     figures.energy_elastic       = system.elastic_energy() * thickness;
@@ -295,6 +432,11 @@ namespace ljcz
                  std::max(std::abs(figures.load_factor - load_before), 1e-300);
     if (std::abs(figures.force) > peak)
       {
+        peak_forces.resize(loads.size());
+        for (unsigned int j = 0; j < loads.size(); ++j)
+          peak_forces[j] = (dg.is_displacement_load(j) ? conjugates_committed[j] :
+                                                         loads[j] * dg.traction_area(j)) *
+                           thickness;
         peak    = std::abs(figures.force);
         peak_at = figures.displacement;
       }
@@ -303,19 +445,28 @@ namespace ljcz
     n_iterations += iterations;
     const double time = travelled / stepping.loading_velocity;
     if (history)
-      history->write_row({double(n_steps),
-                          time,
-                          figures.load_factor,
-                          figures.displacement,
-                          figures.force,
-                          figures.crack_ratio,
-                          figures.work_external,
-                          figures.energy_elastic,
-                          figures.energy_interface,
-                          figures.dissipation_cohesive,
-                          figures.dissipation_friction,
-                          double(iterations),
-                          clock.wall_time()});
+      {
+        std::vector<double> row = {double(n_steps),
+                                   time,
+                                   figures.load_factor,
+                                   figures.displacement,
+                                   figures.force,
+                                   figures.crack_ratio,
+                                   figures.work_external,
+                                   figures.energy_elastic,
+                                   figures.energy_interface,
+                                   figures.dissipation_cohesive,
+                                   figures.dissipation_friction,
+                                   double(iterations),
+                                   clock.wall_time()};
+        for (unsigned int j = 0; j < loads.size(); ++j)
+          if (dg.is_displacement_load(j))
+            row.insert(row.end(), {loads[j], conjugates_committed[j] * thickness});
+          else
+            row.insert(row.end(),
+                       {loads[j], conjugates_committed[j] / dg.traction_area(j)});
+        history->write_row(row);
+      }
 
     pcout << "  step " << std::setw(4) << n_steps << "  load " << std::setw(11)
           << scientific(figures.load_factor, 4) << "  it " << std::setw(2) << iterations
@@ -351,12 +502,26 @@ namespace ljcz
     fracture_energy_scale = std::max(dg.cohesive_law().mode_I_fracture_energy(),
                                      dg.cohesive_law().mode_II_fracture_energy()) *
                             dg.interface().totals(dg.communicator()).area * thickness;
-    if (increment_displacement == 0.)
-      {
-        increment_displacement = stepping.initial_increment;
-        increment_opening      = stepping.initial_increment;
-      }
-    control = choice == "opening" ? Control::opening : Control::displacement;
+    increment_displacement =
+      stage.initial_increment > 0. ? stage.initial_increment : stepping.initial_increment;
+    increment_opening = stepping.initial_increment;
+    maximum_increment =
+      stage.maximum_increment > 0. ? stage.maximum_increment : stepping.maximum_increment;
+    // The peak, the slope and the force columns are those of this stage's load.
+    peak       = 0.;
+    peak_at    = 0.;
+    last_slope = 0.;
+    {
+      const double thickness_k = dim == 2 ? dg.description().thickness : 1.;
+      figures.force = dg.is_displacement_load(k) ?
+                        conjugates_committed[k] * thickness_k :
+                        loads_committed[k] * dg.traction_area(k) * thickness_k;
+    }
+    control = choice == "opening" || choice == "slip" ? Control::opening : Control::displacement;
+    AssertThrow(stage.servo_load == dealii::numbers::invalid_unsigned_int ||
+                  (stage.servo_load < loads.size() && stage.servo_load != k &&
+                   dg.is_displacement_load(stage.servo_load)),
+                dealii::ExcMessage("internal: a servo needs another, displacement load"));
     unsigned int cutbacks = 0;
     const double start_load = loads_committed[k];
     pcout << "Stage '" << stage.name << "' (control: " << choice << ")" << std::endl;
@@ -389,6 +554,12 @@ namespace ljcz
                 return true;
               }
           }
+        if (std::isfinite(stage.target_force) &&
+            std::abs(figures.force) >= std::abs(stage.target_force) * (1. - 1e-6))
+          {
+            stop_message = "stage '" + stage.name + "' reached its target force";
+            return true;
+          }
         if (n_steps >= stepping.maximum_steps)
           {
             stop_message = "stopped at the step limit (Path following/Maximum steps = " +
@@ -397,20 +568,25 @@ namespace ljcz
           }
 
         StepConstraint constraint;
-        constraint.control = control;
+        constraint.control       = control;
+        constraint.bordered_load = k;
         if (control == Control::displacement)
           constraint.increment = direction * std::min(increment_displacement, std::abs(remaining));
         else if (control == Control::opening)
           {
-            const auto widest = dg.interface().largest_opening(dg.communicator());
+            const auto widest = dg.interface().largest_jump(choice == "slip", dg.communicator());
             if (widest.first == dealii::numbers::invalid_unsigned_int)
               control = constraint.control = Control::displacement;
             else
               {
                 constraint.point         = widest.first;
-                constraint.start_opening = widest.second;
+                constraint.direction     = widest.second;
+                constraint.start_opening = dg.interface().jump_along(widest.first,
+                                                                     widest.second,
+                                                                     dg.communicator());
                 constraint.increment     = increment_opening;
                 system.jump_functional(constraint.point,
+                                       constraint.direction,
                                        constraint.opening_gradient,
                                        constraint.opening_load_weights);
               }
@@ -419,11 +595,7 @@ namespace ljcz
           }
         else
           {
-            conjugate_pair(stage,
-                           loads_committed[k],
-                           conjugates_committed[k],
-                           constraint.start_P,
-                           constraint.start_Q);
+            conjugate_pairs(loads_committed, conjugates_committed, constraint.start_P, constraint.start_Q);
             constraint.increment = increment_dissipation / thickness;
           }
 
@@ -440,6 +612,17 @@ namespace ljcz
             newton.max_iterations   = full;
             dg.interface().use_secant_softening(false);
             tangent_current = false;
+          }
+        // A force target: aim the step that would overshoot it by a secant.
+        if (converged && control == Control::displacement && std::isfinite(stage.target_force) &&
+            std::abs(trial_force(stage)) > std::abs(stage.target_force) * (1. + 1e-6))
+          {
+            const double F0 = std::abs(figures.force), F1 = std::abs(trial_force(stage));
+            const double aimed = std::abs(loads[k] - loads_committed[k]) *
+                                 (std::abs(stage.target_force) - F0) / (F1 - F0);
+            restore();
+            increment_displacement = std::max(aimed, stepping.minimum_increment);
+            continue;
           }
         // Approaching a maximum of the force the response bends: a step whose slope
         // falls below half the last one (or turns negative) is redone finer until it
@@ -478,17 +661,17 @@ namespace ljcz
             cutbacks                   = 0;
             const double force_before  = figures.force;
             const double dissipated    = figures.dissipation_cohesive;
-            double       P0 = 0., Q0 = 0., P1 = 0., Q1 = 0.;
-            conjugate_pair(stage, loads_committed[k], conjugates_committed[k], P0, Q0);
-            conjugate_pair(stage, loads[k], system.conjugate(k), P1, Q1);
-            step_release = 0.5 * (Q0 * (P1 - P0) - P0 * (Q1 - Q0)) * thickness;
+            std::vector<double> P0, Q0, P1, Q1;
+            conjugate_pairs(loads_committed, conjugates_committed, P0, Q0);
+            conjugate_pairs(loads, current_conjugates(), P1, Q1);
+            step_release = released_energy(P0, Q0, P1, Q1) * thickness;
             record_step(stage, iterations);
 
             double &increment = increment_of(control);
             const double largest =
               control == Control::dissipation ?
                 stepping.maximum_dissipation_increment * work_scale() :
-                stepping.maximum_increment;
+                maximum_increment;
             const double smallest =
               control == Control::dissipation ? 1e-12 * fracture_energy_scale :
                                                 stepping.minimum_increment;
@@ -617,8 +800,9 @@ namespace ljcz
   QuasiStaticSolver<dim, System>::trial_force(const LoadStage &stage) const
   {
     const double thickness = dim == 2 ? dg.description().thickness : 1.;
-    return dg.is_displacement_load(stage.load) ? system.conjugate(stage.load) * thickness :
-                                                 loads[stage.load];
+    return (dg.is_displacement_load(stage.load) ? system.conjugate(stage.load) :
+                                                  loads[stage.load] * dg.traction_area(stage.load)) *
+           thickness;
   }
 
 
@@ -711,6 +895,13 @@ namespace ljcz
   QuasiStaticSolver<dim, System>::displacement_at_peak() const
   {
     return peak_at;
+  }
+
+  template <int dim, class System>
+  const std::vector<double> &
+  QuasiStaticSolver<dim, System>::forces_at_peak() const
+  {
+    return peak_forces;
   }
 
   template <int dim, class System>

@@ -79,11 +79,12 @@ namespace ljcz
     prm.enter_subsection("Path following");
     prm.declare_entry("Control",
                       "displacement",
-                      Patterns::Selection("displacement|opening|dissipation|automatic"),
+                      Patterns::Selection("displacement|opening|slip|dissipation|automatic"),
                       "The constraint that fixes each load step, the load factor being an unknown "
                       "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
                       "opening of the widest-open intact cohesive point grow by the increment "
-                      "(indirect displacement control, passes snap-backs); 'dissipation' starts "
+                      "(indirect displacement control, passes snap-backs); 'slip' the same with the "
+                      "slip of the most slipped point (shear tests); 'dissipation' starts "
                       "under displacement control and, once the faces dissipate, prescribes the "
                       "energy each step releases (Gutierrez 2004; Verhoosel, Remmers and Gutierrez "
                       "2009); 'automatic' does the same and returns to displacement control when "

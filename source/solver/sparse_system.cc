@@ -23,7 +23,7 @@ namespace ljcz
     for (auto &vector : q)
       dg.initialize_vector(vector);
     conjugates.assign(n_loads, 0.);
-    lift_stiffness.assign(n_loads, 0.);
+    lift_stiffness.assign(n_loads, std::vector<double>(n_loads, 0.));
     lifts_ghosted.resize(n_loads);
     for (unsigned int k = 0; k < n_loads; ++k)
       {
@@ -113,7 +113,8 @@ namespace ljcz
             if (dg.is_displacement_load(k))
               {
                 tangent.vmult(q[k], dg.lift(k));
-                lift_stiffness[k] = dg.lift(k) * q[k];
+                for (unsigned int j = 0; j < n_loads; ++j)
+                  lift_stiffness[j][k] = dg.is_displacement_load(j) ? dg.lift(j) * q[k] : 0.;
               }
             else
               {
@@ -155,29 +156,30 @@ namespace ljcz
 
   template <int dim>
   void
-  SparseSystem<dim>::conjugate_derivatives(const unsigned int load,
-                                           VectorType        &gradient,
-                                           double            &d_lambda) const
+  SparseSystem<dim>::conjugate_derivatives(const unsigned int   load,
+                                           VectorType          &gradient,
+                                           std::vector<double> &d_loads) const
   {
     if (dg.is_displacement_load(load))
       {
         gradient = q[load];
-        d_lambda = lift_stiffness[load];
+        d_loads  = lift_stiffness[load];
       }
     else
       {
         // d (f_k . u) / dx = f_k on the free dofs; f_k has no entries on prescribed ones.
         gradient = dg.traction_load(load);
-        d_lambda = 0.;
+        d_loads.assign(q.size(), 0.);
       }
   }
 
 
   template <int dim>
   void
-  SparseSystem<dim>::jump_functional(const unsigned int   point,
-                                     VectorType          &a,
-                                     std::vector<double> &b) const
+  SparseSystem<dim>::jump_functional(const unsigned int            point,
+                                     const dealii::Tensor<1, dim> &direction,
+                                     VectorType                   &a,
+                                     std::vector<double>          &b) const
   {
     const CohesiveInterface<dim> &interface = dg.interface();
     VectorType                    writable;
@@ -191,7 +193,7 @@ namespace ljcz
         const auto        &dofs = interface.dofs_of_face(face);
         for (unsigned int j = 0; j < dofs.size(); ++j)
           {
-            const double weight = interface.jump_basis(face, q, j)[0];
+            const double weight = interface.jump_basis(face, q, j) * direction;
             writable(dofs[j]) += weight;
             for (unsigned int k = 0; k < b.size(); ++k)
               b[k] += weight * lifts_ghosted[k](dofs[j]);

@@ -48,6 +48,8 @@ namespace ljcz::Scenes
     double              displacement_at_peak;
     StateFigures        final_state;
     double              thickness;
+    /// Per load factor, its conjugate force when the last stage's force peaked.
+    std::vector<double> forces_at_peak;
   };
 
   /**

@@ -113,8 +113,8 @@ namespace ljcz
       secant_softening = secant;
     }
 
-    /// Did the last evaluated state open or slip any intact point beyond its history
-    /// (over all ranks)? False for purely elastic (secant) unloading and reloading.
+    /// Did the last evaluated state open or slip any intact point beyond its history, or
+    /// slide any point in friction (over all ranks)? False for elastic unloading.
     bool
     advances(MPI_Comm communicator) const;
 
@@ -137,14 +137,15 @@ namespace ljcz
       return global_offset;
     }
 
-    /// The intact point with the largest opening at the last evaluated state, over all
-    /// ranks: its global number and opening (invalid_unsigned_int if none is intact).
-    std::pair<unsigned int, double>
-    largest_opening(MPI_Comm communicator) const;
+    /// The intact point that has opened (`slip` false) or slipped (`slip` true) most at
+    /// the last evaluated state, over all ranks: its global number and the local
+    /// direction of that jump (unit; invalid_unsigned_int if no point is intact).
+    std::pair<unsigned int, dealii::Tensor<1, dim>>
+    largest_jump(bool slip, MPI_Comm communicator) const;
 
-    /// Opening of global point `point` at the last evaluation, on every rank.
+    /// The jump of global point `point` along the local `direction`, on every rank.
     double
-    opening(unsigned int point, MPI_Comm communicator) const;
+    jump_along(unsigned int point, const dealii::Tensor<1, dim> &direction, MPI_Comm communicator) const;
 
     /// Per-point data of the last evaluated state, for output.
     const std::vector<dealii::Point<dim>> &

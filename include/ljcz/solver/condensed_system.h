@@ -64,11 +64,14 @@ namespace ljcz
 
     /// As SparseSystem::conjugate_derivatives.
     void
-    conjugate_derivatives(unsigned int load, VectorType &gradient, double &d_lambda) const;
+    conjugate_derivatives(unsigned int load, VectorType &gradient, std::vector<double> &d_loads) const;
 
     /// As SparseSystem::jump_functional.
     void
-    jump_functional(unsigned int point, VectorType &a, std::vector<double> &b) const;
+    jump_functional(unsigned int                  point,
+                    const dealii::Tensor<1, dim> &direction,
+                    VectorType                   &a,
+                    std::vector<double>          &b) const;
 
     double
     force_scale() const;
@@ -130,7 +133,7 @@ namespace ljcz
 
     VectorType              r, work_z, work_t, work_s;
     std::vector<VectorType> q;
-    std::vector<double>     lift_stiffness;
+    std::vector<std::vector<double>> lift_stiffness;
     std::vector<double>     conjugates;
     double                  scale = 0., floor = 0., energy = 0., S_norm = 0.;
     VectorType              x_last;

@@ -115,6 +115,11 @@ namespace ljcz
     const VectorType &
     traction_load(unsigned int load) const;
 
+    /// The area a traction load acts on (its |traction| per unit load integrated), m^2 per
+    /// unit thickness in 2D; 1 for displacement loads.
+    double
+    traction_area(unsigned int load) const;
+
     /// True if load `load` is a prescribed displacement (false: a traction).
     bool
     is_displacement_load(unsigned int load) const;
@@ -165,6 +170,7 @@ namespace ljcz
     std::vector<ConstrainedDof> constrained;
     std::vector<VectorType>     lifts;
     std::vector<VectorType>     tractions;
+    std::vector<double>         loaded_areas;
     std::vector<bool>           displacement_load;
   };
 } // namespace ljcz

@@ -57,6 +57,8 @@ namespace ljcz
     std::vector<DirichletCondition<dim>> dirichlet;
     std::vector<TractionCondition<dim>>  tractions;
     unsigned int                         n_loads = 1;
+    /// Names of the load factors, for the history columns (e.g. "normal", "shear").
+    std::vector<std::string> load_names;
 
     /// Out-of-plane thickness in 2D (m); reported forces and energies are per this thickness.
     double thickness = 1.;

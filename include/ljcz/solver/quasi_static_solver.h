@@ -8,6 +8,7 @@
 #include <ljcz/solver/solver_parameters.h>
 
 #include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/types.h>
 #include <deal.II/base/timer.h>
 
 #include <limits>
@@ -22,13 +23,25 @@ namespace ljcz
   {
     std::string  name;
     unsigned int load = 0;
-    /// The stage ends when the load factor reaches this value.
+    /// The stage ends when the load factor reaches this value,
     double target = std::numeric_limits<double>::infinity();
-    /// ... or when every cohesive point is broken.
+    /// or when the force column reaches this value (under displacement control; the
+    /// last step is aimed by secants), if finite,
+    double target_force = std::numeric_limits<double>::quiet_NaN();
+    /// or when every cohesive point is broken.
     bool until_separation = true;
+    /// A servo: this other displacement load factor is adjusted during the stage so that
+    /// its conjugate force stays at `servo_force` (a rigid platen under constant force).
+    unsigned int servo_load  = dealii::numbers::invalid_unsigned_int;
+    double       servo_force = 0.;
+    /// Increments of this stage's load factor, if they differ from Path following's
+    /// (another unit: a traction stage before a displacement one). 0 = Path following's.
+    double initial_increment = 0.;
+    double maximum_increment = 0.;
   };
 
-  /// The figures of one converged state, per the scene's thickness in 2D.
+  /// The figures of one converged state, per the scene's thickness in 2D. The force and
+  /// peak are those of the current stage's load.
   struct StateFigures
   {
     double load_factor          = 0.;
@@ -93,6 +106,11 @@ namespace ljcz
     double
     displacement_at_peak() const;
 
+    /// The force conjugate to every load factor when the stage's force peaked (N, per
+    /// thickness in 2D; for a traction load the total applied force).
+    const std::vector<double> &
+    forces_at_peak() const;
+
     unsigned int
     steps() const;
 
@@ -111,10 +129,13 @@ namespace ljcz
     {
       /// The stage's load factor is prescribed.
       displacement,
-      /// The opening of the widest-open intact point grows by the increment.
+      /// The opening (or slip) of the widest-open (most slipped) intact point grows by
+      /// the increment: indirect displacement control.
       opening,
       /// The energy released, (Q0 dP - P0 dQ) / 2 (Gutierrez 2004), equals the increment.
-      dissipation
+      dissipation,
+      /// The stage's load is prescribed and a servo load keeps its force.
+      force
     };
 
     /// The constraint g(x, lambda) = 0 of one step, with the committed state it starts from.
@@ -122,9 +143,14 @@ namespace ljcz
     {
       Control      control   = Control::displacement;
       double       increment = 0.;
+      /// The load factor that is an unknown of the step (its constraint is g).
+      unsigned int bordered_load = 0;
+      double       target_force  = 0.;
       unsigned int point     = 0;
       double       start_opening = 0.;
-      double       start_P = 0., start_Q = 0.;
+      dealii::Tensor<1, dim> direction;
+      /// Per load factor, its displacement-like and force-like value at the step start.
+      std::vector<double> start_P, start_Q;
       VectorType          opening_gradient;
       std::vector<double> opening_load_weights;
     };
@@ -134,16 +160,31 @@ namespace ljcz
 
     /// g at the last evaluation, and its linearisation a . dx + b dlambda.
     double
-    constraint_value(const LoadStage &stage, const StepConstraint &constraint) const;
+    constraint_value(const StepConstraint &constraint) const;
+    double
+    constraint_tolerance(const StepConstraint &constraint) const;
     void
-    linearize_constraint(const LoadStage      &stage,
-                         const StepConstraint &constraint,
+    linearize_constraint(const StepConstraint &constraint,
                          VectorType           &a,
-                         double               &b) const;
+                         std::vector<double>  &b) const;
 
     /// The work-conjugate pair of the stage's load: P displacement-like, Q force-like.
+    /// Per load factor the work-conjugate pair: P displacement-like, Q force-like.
     void
-    conjugate_pair(const LoadStage &stage, double factor, double conjugate, double &P, double &Q) const;
+    conjugate_pairs(const std::vector<double> &factors,
+                    const std::vector<double> &conjugates,
+                    std::vector<double>       &P,
+                    std::vector<double>       &Q) const;
+
+    /// The energy released between two states of the pairs.
+    double
+    released_energy(const std::vector<double> &P0,
+                    const std::vector<double> &Q0,
+                    const std::vector<double> &P,
+                    const std::vector<double> &Q) const;
+
+    std::vector<double>
+    current_conjugates() const;
 
     double &
     increment_of(Control control);
@@ -193,11 +234,13 @@ namespace ljcz
     double              increment_dissipation  = 0.;
     Control             control                = Control::displacement;
     double              fracture_energy_scale  = 0.;
+    double              maximum_increment      = 0.;
 
     StateFigures  figures;
     double        peak        = 0.;
     double        peak_at     = 0.;
     double        last_slope     = 0.;
+    std::vector<double> peak_forces;
     double        step_release   = 0.;
     double        travelled   = 0.;
     unsigned int  n_steps     = 0;

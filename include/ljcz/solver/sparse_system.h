@@ -53,16 +53,20 @@ namespace ljcz
     double
     conjugate(unsigned int load) const;
 
-    /// d conjugate(load) / dx (on the free dofs) and d conjugate(load) / dlambda_load, at
+    /// d conjugate(load) / dx (on the free dofs) and d conjugate(load) / dlambda_j, at
     /// the last tangent evaluation. For a displacement load the gradient is K g_k, which
     /// is d/dx of g_k . f_int where the tangent is symmetric (everywhere but slipping
     /// friction on prescribed dofs: the path constraints only need it approximately).
     void
-    conjugate_derivatives(unsigned int load, VectorType &gradient, double &d_lambda) const;
+    conjugate_derivatives(unsigned int load, VectorType &gradient, std::vector<double> &d_loads) const;
 
-    /// The opening of global cohesive point `point` as a linear function a . x + b . loads.
+    /// The jump of global cohesive point `point` along the local `direction` as a linear
+    /// function a . x + b . loads.
     void
-    jump_functional(unsigned int point, VectorType &a, std::vector<double> &b) const;
+    jump_functional(unsigned int                  point,
+                    const dealii::Tensor<1, dim> &direction,
+                    VectorType                   &a,
+                    std::vector<double>          &b) const;
 
     /// Scale of the forces in equilibrium, for relative residuals: the norm of the
     /// reactions conjugate to the displacement loads plus the applied tractions.
@@ -95,7 +99,8 @@ namespace ljcz
 
     VectorType u, u_ghosted, cohesive_force, internal_force, r;
     std::vector<VectorType> q, lifts_ghosted;
-    std::vector<double>     lift_stiffness;
+    /// g_j . K g_k, the coupling of the prescribed displacements through the tangent.
+    std::vector<std::vector<double>> lift_stiffness;
     std::vector<double>     conjugates;
     double                  scale  = 0.;
     double                  energy = 0.;
