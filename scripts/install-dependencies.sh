@@ -8,8 +8,8 @@ packages=(
   libdeal.ii-dev                 # deal.II 9.4 with Trilinos, PETSc, p4est, MPI, UMFPACK
   libmumps-dev                   # MUMPS headers for the condensed interface solver
   libopenblas0-pthread           # optimised BLAS for MUMPS and LAPACK (measured 2x on the condensed solver)
-  openmpi-bin                    # mpirun, for the parallel tests
-  gmsh                           # unstructured meshes of the 3D scenes
+  openmpi-bin                    # mpirun: the MPI-equals-serial test
+  gmsh                           # meshes read through Geometry/Mesh file
   python3 python3-matplotlib     # test checks and benchmark plots
 )
 

@@ -16,20 +16,20 @@
 
 namespace
 {
-  const char *const default_scene = "mode I tension";
+const char *const default_scene = "mode I tension";
 
-  void
-  print_usage(std::ostream &out)
-  {
-    out << "Usage: ljcz <file.prm>                  run the scene selected in the file\n"
-           "       ljcz --print-parameters [scene]  print every parameter of a scene, with its\n"
-           "                                        documentation and default (a prm to start from)\n"
-           "       ljcz --help                      this text\n"
-           "Runs also under mpirun -np N. Outputs go to 'Output directory' (see doc/outputs).\n"
-           "Exit status: 0 = finished, 1 = bad input, 2 = stopped early (summary.json says why).\n"
-           "Scenes:\n"
-        << ljcz::Scenes::descriptions();
-  }
+void
+print_usage(std::ostream &out)
+{
+  out << "Usage: ljcz <file.prm>                  run the scene selected in the file\n"
+         "       ljcz --print-parameters [scene]  print every parameter of a scene, with its\n"
+         "                                        documentation and default (a prm to start from)\n"
+         "       ljcz --help                      this text\n"
+         "Runs also under mpirun -np N. Outputs go to 'Output directory' (see doc/outputs).\n"
+         "Exit status: 0 = finished, 1 = bad input, 2 = stopped early (summary.json says why).\n"
+         "Scenes:\n"
+      << ljcz::Scenes::descriptions();
+}
 } // namespace
 
 int
@@ -55,7 +55,7 @@ main(int argc, char **argv)
           if (root)
             prm.print_parameters(std::cout,
                                  dealii::ParameterHandler::PRM |
-                                   dealii::ParameterHandler::KeepDeclarationOrder);
+                                     dealii::ParameterHandler::KeepDeclarationOrder);
           return 0;
         }
 

@@ -24,67 +24,67 @@ using namespace ljcz;
 
 namespace
 {
-  struct Row
-  {
-    double displacement, force, crack_ratio, dissipation;
-  };
+struct Row
+{
+  double displacement, force, crack_ratio, dissipation;
+};
 
-  std::vector<Row>
-  read_history(const std::string &file)
-  {
-    std::ifstream    in(file);
-    std::string      line;
-    std::vector<Row> rows;
-    std::getline(in, line);
-    while (std::getline(in, line))
-      {
-        std::vector<double> v;
-        std::stringstream   s(line);
-        std::string         cell;
-        while (std::getline(s, cell, ','))
-          v.push_back(std::stod(cell));
-        rows.push_back({v[3], v[4], v[5], v[9]});
-      }
-    return rows;
-  }
+std::vector<Row>
+read_history(const std::string &file)
+{
+  std::ifstream    in(file);
+  std::string      line;
+  std::vector<Row> rows;
+  std::getline(in, line);
+  while (std::getline(in, line))
+    {
+      std::vector<double> v;
+      std::stringstream   s(line);
+      std::string         cell;
+      while (std::getline(s, cell, ','))
+        v.push_back(std::stod(cell));
+      rows.push_back({v[3], v[4], v[5], v[9]});
+    }
+  return rows;
+}
 
-  template <class System>
-  std::vector<Row>
-  run(const std::string &name)
-  {
-    test::BlockOptions options;
-    options.width   = 0.1;
-    options.height  = 0.2;
-    options.cells_x = 3;
-    options.cells_y = 4;
-    const auto law  = test::default_law();
-    auto       model = test::make_block(options, law);
-    System     system(*model);
+template <class System>
+std::vector<Row>
+run(const std::string &name)
+{
+  test::BlockOptions options;
+  options.width    = 0.1;
+  options.height   = 0.2;
+  options.cells_x  = 3;
+  options.cells_y  = 4;
+  const auto law   = test::default_law();
+  auto       model = test::make_block(options, law);
+  System     system(*model);
 
-    const std::string directory = "solver_cohesive_patch_" + name;
-    std::filesystem::create_directories(directory);
-    NewtonParameters newton;
-    PathFollowingParameters stepping;
-    stepping.initial_increment = 2e-6;
-    stepping.maximum_increment = 2e-5;
-    dealii::Timer                  clock;
-    QuasiStaticSolver<2, System>   solver(system, newton, stepping, directory, 0, clock);
-    LoadStage                      tension;
-    tension.name   = "tension";
-    tension.target = 2e-3;
-    CHECK(solver.run_stage(tension));
+  const std::string directory = "solver_cohesive_patch_" + name;
+  std::filesystem::create_directories(directory);
+  NewtonParameters        newton;
+  PathFollowingParameters stepping;
+  stepping.initial_increment = 2e-6;
+  stepping.maximum_increment = 2e-5;
+  dealii::Timer                clock;
+  QuasiStaticSolver<2, System> solver(system, newton, stepping, directory, 0, clock);
+  LoadStage                    tension;
+  tension.name   = "tension";
+  tension.target = 2e-3;
+  CHECK(solver.run_stage(tension));
 
-    // Uniform opening: every point opens by the same amount.
-    const auto &jumps = model->interface().point_jumps();
-    double      low = jumps[0][0], high = jumps[0][0];
-    for (const auto &j : jumps)
-      {
-        low  = std::min(low, j[0]);
-        high = std::max(high, j[0]);
-      }
-    CHECK_LE(high - low, 1e-8 * high);
-    return read_history(directory + "/history.csv");
-  }
+  // Uniform opening: every point opens by the same amount.
+  const auto &jumps = model->interface().point_jumps();
+  double      low = jumps[0][0], high = jumps[0][0];
+  for (const auto &j : jumps)
+    {
+      low  = std::min(low, j[0]);
+      high = std::max(high, j[0]);
+    }
+  CHECK_LE(high - low, 1e-8 * high);
+  return read_history(directory + "/history.csv");
+}
 } // namespace
 
 int
@@ -97,13 +97,13 @@ main(int argc, char **argv)
       const std::vector<Row> condensed = run<CondensedSystem<2>>("condensed");
       CHECK(sparse.size() == condensed.size());
 
-      const auto   law   = test::default_law();
-      const double area  = 0.1, length = 0.2, E = 10e9, sigma_t = 1e6;
+      const auto   law  = test::default_law();
+      const double area = 0.1, length = 0.2, E = 10e9, sigma_t = 1e6;
       double       worst = 0., worst_between = 0.;
       for (unsigned int i = 1; i < sparse.size(); ++i)
         {
-          const Row   &row   = sparse[i];
-          const double delta = row.displacement - row.force * length / (E * area);
+          const Row                &row   = sparse[i];
+          const double              delta = row.displacement - row.force * length / (E * area);
           CohesiveLaws::History<2>  fresh, trial;
           CohesiveLaws::Response<2> response;
           dealii::Tensor<1, 2>      jump;
@@ -114,10 +114,11 @@ main(int argc, char **argv)
             worst = std::max(worst, std::abs(row.force / area - expected));
           worst_between = std::max(worst_between, std::abs(row.force - condensed[i].force));
         }
-      std::printf("%zu steps: max |F/A - T(delta)| = %.3e Pa; max |F_sparse - F_condensed| = %.3e N\n",
-                  sparse.size() - 1,
-                  worst,
-                  worst_between);
+      std::printf(
+          "%zu steps: max |F/A - T(delta)| = %.3e Pa; max |F_sparse - F_condensed| = %.3e N\n",
+          sparse.size() - 1,
+          worst,
+          worst_between);
       CHECK_LE(worst, 1e-7 * sigma_t);
       CHECK_LE(worst_between, 1e-7 * sigma_t * area);
       CHECK_REL(sparse.back().crack_ratio, 1., 0.);

@@ -17,95 +17,95 @@ using namespace ljcz;
 
 namespace
 {
-  /// slide: coherent slip of the upper half, in units of the shear peak slip.
-  void
-  check_jacobian(const double friction_angle, const bool compression, const double slide)
-  {
-    test::BlockOptions options;
-    options.width   = 0.1;
-    options.height  = 0.2;
-    options.cells_x = 2;
-    options.cells_y = 2;
-    options.clamped = true;
-    const auto law  = test::default_law(friction_angle);
-    auto       model = test::make_block(options, law);
-    SparseSystem<2> system(*model, "Amesos_Klu");
+/// slide: coherent slip of the upper half, in units of the shear peak slip.
+void
+check_jacobian(const double friction_angle, const bool compression, const double slide)
+{
+  test::BlockOptions options;
+  options.width         = 0.1;
+  options.height        = 0.2;
+  options.cells_x       = 2;
+  options.cells_y       = 2;
+  options.clamped       = true;
+  const auto      law   = test::default_law(friction_angle);
+  auto            model = test::make_block(options, law);
+  SparseSystem<2> system(*model, "Amesos_Klu");
 
-    // A state with the upper half lifted by an opening in softening (or pushed
-    // into compression), plus random displacements of every free dof.
-    const auto  &curves = law->curves();
-    std::mt19937 random(7);
-    std::uniform_real_distribution<double> unit(-1., 1.);
-    SparseSystem<2>::VectorType x;
-    system.initialize_vector(x);
-    const auto &dofs      = model->dof_handler();
-    const auto &fe        = model->finite_element();
-    std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
-    std::vector<bool> prescribed(dofs.n_dofs(), false);
-    for (const auto &dof : model->constrained_dofs())
-      prescribed[dof.index] = true;
-    const double lift = compression ? 2. * curves.dn_cap :
-                                      0.5 * (1.2 * curves.peak_opening + 0.8 * curves.cutoff_opening);
-    for (const auto &cell : dofs.active_cell_iterators())
-      {
-        cell->get_dof_indices(cell_dofs);
-        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-          if (!prescribed[cell_dofs[i]])
-            {
-              const unsigned int component = fe.system_to_component_index(i).first;
-              const bool         upper     = cell->center()[1] > 0.1;
-              double value = 0.15 * lift * unit(random);
-              if (component == 1 && upper)
-                value += lift;
-              if (component == 0)
-                value += 0.3 * curves.peak_slip * unit(random) +
-                         (upper ? slide * curves.peak_slip : 0.);
-              x[cell_dofs[i]] = value;
-            }
-      }
-    x.compress(dealii::VectorOperation::insert);
-    const std::vector<double> loads = {compression ? 2. * curves.dn_cap : lift};
-
-    system.evaluate(x, loads, true);
-    const auto &tangent = system.tangent_matrix();
-    const auto &bulk    = model->bulk_matrix();
-
-    const double h = 1e-5 * curves.l;
-    SparseSystem<2>::VectorType shifted, r_plus, column;
-    system.initialize_vector(column);
-    double error2 = 0., norm2 = 0.;
-    for (unsigned int j = 0; j < dofs.n_dofs(); ++j)
-      {
-        if (prescribed[j])
-          continue;
-        shifted = x;
-        shifted[j] += h;
-        system.evaluate(shifted, loads, false);
-        r_plus  = system.residual();
-        shifted = x;
-        shifted[j] -= h;
-        system.evaluate(shifted, loads, false);
-        column = r_plus;
-        column -= system.residual();
-        column /= 2. * h;
-        for (unsigned int i = 0; i < dofs.n_dofs(); ++i)
+  // A state with the upper half lifted by an opening in softening (or pushed
+  // into compression), plus random displacements of every free dof.
+  const auto                            &curves = law->curves();
+  std::mt19937                           random(7);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  SparseSystem<2>::VectorType            x;
+  system.initialize_vector(x);
+  const auto                                  &dofs = model->dof_handler();
+  const auto                                  &fe   = model->finite_element();
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  std::vector<bool>                            prescribed(dofs.n_dofs(), false);
+  for (const auto &dof : model->constrained_dofs())
+    prescribed[dof.index] = true;
+  const double lift = compression ? 2. * curves.dn_cap
+                                  : 0.5 * (1.2 * curves.peak_opening + 0.8 * curves.cutoff_opening);
+  for (const auto &cell : dofs.active_cell_iterators())
+    {
+      cell->get_dof_indices(cell_dofs);
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        if (!prescribed[cell_dofs[i]])
           {
-            if (prescribed[i])
-              continue;
-            const double analytic = tangent.el(i, j) - bulk.el(i, j);
-            const double numeric  = column[i] - bulk.el(i, j);
-            error2 += (analytic - numeric) * (analytic - numeric);
-            norm2 += analytic * analytic;
+            const unsigned int component = fe.system_to_component_index(i).first;
+            const bool         upper     = cell->center()[1] > 0.1;
+            double             value     = 0.15 * lift * unit(random);
+            if (component == 1 && upper)
+              value += lift;
+            if (component == 0)
+              value +=
+                  0.3 * curves.peak_slip * unit(random) + (upper ? slide * curves.peak_slip : 0.);
+            x[cell_dofs[i]] = value;
           }
-      }
-    const double relative = std::sqrt(error2 / norm2);
-    std::printf("friction %.0f deg, %s, slide %.0f: ||K_coh - FD||_F / ||K_coh||_F = %.3e\n",
-                friction_angle,
-                compression ? "compression" : "softening",
-                slide,
-                relative);
-    CHECK_LE(relative, 1e-6);
-  }
+    }
+  x.compress(dealii::VectorOperation::insert);
+  const std::vector<double> loads = {compression ? 2. * curves.dn_cap : lift};
+
+  system.evaluate(x, loads, true);
+  const auto &tangent = system.tangent_matrix();
+  const auto &bulk    = model->bulk_matrix();
+
+  const double                h = 1e-5 * curves.l;
+  SparseSystem<2>::VectorType shifted, r_plus, column;
+  system.initialize_vector(column);
+  double error2 = 0., norm2 = 0.;
+  for (unsigned int j = 0; j < dofs.n_dofs(); ++j)
+    {
+      if (prescribed[j])
+        continue;
+      shifted = x;
+      shifted[j] += h;
+      system.evaluate(shifted, loads, false);
+      r_plus  = system.residual();
+      shifted = x;
+      shifted[j] -= h;
+      system.evaluate(shifted, loads, false);
+      column = r_plus;
+      column -= system.residual();
+      column /= 2. * h;
+      for (unsigned int i = 0; i < dofs.n_dofs(); ++i)
+        {
+          if (prescribed[i])
+            continue;
+          const double analytic = tangent.el(i, j) - bulk.el(i, j);
+          const double numeric  = column[i] - bulk.el(i, j);
+          error2 += (analytic - numeric) * (analytic - numeric);
+          norm2 += analytic * analytic;
+        }
+    }
+  const double relative = std::sqrt(error2 / norm2);
+  std::printf("friction %.0f deg, %s, slide %.0f: ||K_coh - FD||_F / ||K_coh||_F = %.3e\n",
+              friction_angle,
+              compression ? "compression" : "softening",
+              slide,
+              relative);
+  CHECK_LE(relative, 1e-6);
+}
 } // namespace
 
 int

@@ -3,39 +3,39 @@
 
 namespace ljcz::CohesiveLaws
 {
-  void
-  ContactParameters::declare_parameters(dealii::ParameterHandler &prm,
-                                        const std::string        &default_compression_factor)
-  {
-    using dealii::Patterns::Double;
-    prm.declare_entry("Friction angle",
-                      "0",
-                      Double(0., 90.),
-                      "Coulomb friction angle phi of the faces in contact [degree]; range [0, 90). "
-                      "Friction acts in parallel with cohesion while the normal traction is "
-                      "compressive and alone on broken points; 0 switches friction off.");
-    prm.declare_entry("Compression stiffness factor",
-                      default_compression_factor,
-                      Double(1.),
-                      "f_cap: in compression the normal stiffness is capped at f_cap times the "
-                      "initial stiffness k0 and continues linearly [-]; range >= 1.");
-    prm.declare_entry("Stick stiffness factor",
-                      "1",
-                      Double(0.),
-                      "f_t: the elastic stick stiffness of friction is f_t times k0 [-]; range > 0. "
-                      "Only used with a friction angle > 0.");
-  }
+void
+ContactParameters::declare_parameters(dealii::ParameterHandler &prm,
+                                      const std::string        &default_compression_factor)
+{
+  using dealii::Patterns::Double;
+  prm.declare_entry("Friction angle",
+                    "0",
+                    Double(0., 90.),
+                    "Coulomb friction angle phi of the faces in contact [degree]; range [0, 90). "
+                    "Friction acts in parallel with cohesion while the normal traction is "
+                    "compressive and alone on broken points; 0 switches friction off.");
+  prm.declare_entry("Compression stiffness factor",
+                    default_compression_factor,
+                    Double(1.),
+                    "f_cap: in compression the normal stiffness is capped at f_cap times the "
+                    "initial stiffness k0 and continues linearly [-]; range >= 1.");
+  prm.declare_entry("Stick stiffness factor",
+                    "1",
+                    Double(0.),
+                    "f_t: the elastic stick stiffness of friction is f_t times k0 [-]; range > 0. "
+                    "Only used with a friction angle > 0.");
+}
 
-  void
-  ContactParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &path)
-  {
-    friction_angle     = prm.get_double("Friction angle");
-    compression_factor = prm.get_double("Compression stiffness factor");
-    stick_factor       = prm.get_double("Stick stiffness factor");
-    check_entry(friction_angle < 90.,
-                path + "/Friction angle",
-                friction_angle,
-                "a value in [0, 90) (degree)");
-    check_entry(stick_factor > 0., path + "/Stick stiffness factor", stick_factor, "> 0");
-  }
+void
+ContactParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &path)
+{
+  friction_angle     = prm.get_double("Friction angle");
+  compression_factor = prm.get_double("Compression stiffness factor");
+  stick_factor       = prm.get_double("Stick stiffness factor");
+  check_entry(friction_angle < 90.,
+              path + "/Friction angle",
+              friction_angle,
+              "a value in [0, 90) (degree)");
+  check_entry(stick_factor > 0., path + "/Stick stiffness factor", stick_factor, "> 0");
+}
 } // namespace ljcz::CohesiveLaws

@@ -9,348 +9,339 @@
 
 namespace ljcz::CohesiveLaws
 {
-  namespace
-  {
-    using namespace LennardJonesPotential;
+namespace
+{
+using namespace LennardJonesPotential;
 
-    /// Root of a function that changes sign once on [lo, hi], to machine precision.
-    double
-    bisect(const std::function<double(double)> &function, double lo, double hi)
+/// Root of a function that changes sign once on [lo, hi], to machine precision.
+double
+bisect(const std::function<double(double)> &function, double lo, double hi)
+{
+  const bool lo_positive = function(lo) > 0.;
+  for (unsigned int i = 0; i < 200 && hi - lo > 0.; ++i)
     {
-      const bool lo_positive = function(lo) > 0.;
-      for (unsigned int i = 0; i < 200 && hi - lo > 0.; ++i)
-        {
-          const double middle = 0.5 * (lo + hi);
-          if (middle == lo || middle == hi)
-            break;
-          ((function(middle) > 0.) == lo_positive ? lo : hi) = middle;
-        }
-      return 0.5 * (lo + hi);
+      const double middle = 0.5 * (lo + hi);
+      if (middle == lo || middle == hi)
+        break;
+      ((function(middle) > 0.) == lo_positive ? lo : hi) = middle;
     }
+  return 0.5 * (lo + hi);
+}
 
-    /**
-     * The paper's literal chain: Eq. 25 applied to the five-term force Eq. 24
-     * (at x_s = r_s - r_e, the layers opening by (j+1) x) gives eps0 N/(S_t r0)
-     * = sigma_t / S5; Eq. 44 multiplies it by the printed lumping 4.1304 / 4;
-     * Eq. 18 with multiplicities 10..6 gives beta r0 = G_I S5 / (sigma_t |W17|),
-     * and l = 10 beta r0; Eq. 45 (read with rho) uses 19.7218 / 24 and the
-     * contact ratio lambda of Eq. 34 with eta = 1.2566. Only the printed
-     * constants 4.1304, 19.7218 and 1.2566 enter; S5, W17, Ws17 are computed.
-     */
-    struct PaperChain
-    {
-      double S5, W17, Ws17;
+/**
+ * The paper's literal chain: Eq. 25 applied to the five-term force Eq. 24
+ * (at x_s = r_s - r_e, the layers opening by (j+1) x) gives eps0 N/(S_t r0)
+ * = sigma_t / S5; Eq. 44 multiplies it by the printed lumping 4.1304 / 4;
+ * Eq. 18 with multiplicities 10..6 gives beta r0 = G_I S5 / (sigma_t |W17|),
+ * and l = 10 beta r0; Eq. 45 (read with rho) uses 19.7218 / 24 and the
+ * contact ratio lambda of Eq. 34 with eta = 1.2566. Only the printed
+ * constants 4.1304, 19.7218 and 1.2566 enter; S5, W17, Ws17 are computed.
+ */
+struct PaperChain
+{
+  double S5, W17, Ws17;
 
-      PaperChain()
+  PaperChain()
+  {
+    const double x_s = r_s - r_e;
+    S5 = W17 = Ws17 = 0.;
+    for (unsigned int j = 0; j < 5; ++j)
       {
-        const double x_s = r_s - r_e;
-        S5 = W17 = Ws17 = 0.;
-        for (unsigned int j = 0; j < 5; ++j)
-          {
-            S5 += (w(j * r_e + b + (j + 1) * x_s) - w(j * r_e + a + (j + 1) * x_s)) / D;
-            W17 += (10. - j) * (Omega(j * r_e + b) - Omega(j * r_e + a)) / D;
-            Ws17 += (10. - j) * w((j + 1) * r_e);
-          }
+        S5 += (w(j * r_e + b + (j + 1) * x_s) - w(j * r_e + a + (j + 1) * x_s)) / D;
+        W17 += (10. - j) * (Omega(j * r_e + b) - Omega(j * r_e + a)) / D;
+        Ws17 += (10. - j) * w((j + 1) * r_e);
       }
-    };
+  }
+};
 
-    /// K, l and K_s per unit (sigma_t, G_I / sigma_t, sigma_t G_II / G_I).
-    struct Scales
-    {
-      double K, l, K_s;
-    };
+/// K, l and K_s per unit (sigma_t, G_I / sigma_t, sigma_t G_II / G_I).
+struct Scales
+{
+  double K, l, K_s;
+};
 
-    Scales
-    calibration_scales(const Calibration calibration)
+Scales
+calibration_scales(const Calibration calibration)
+{
+  const LennardJonesShape &shape = LennardJonesShape::get();
+  if (calibration == Calibration::exact)
     {
-      const LennardJonesShape &shape = LennardJonesShape::get();
-      if (calibration == Calibration::exact)
-        {
-          const double l = shape.g_star / (W(shape.x_cut) - W(0.));
-          return {1. / shape.g_star, l, 1. / (l * (1. + w(r_d)))};
-        }
-      const PaperChain chain;
-      const double     lambda = 1.2566 * std::abs(chain.W17) / std::abs(chain.Ws17);
-      return {(4.1304 / 4.) / chain.S5,
-              10. * chain.S5 / std::abs(chain.W17),
-              (19.7218 / 24.) * lambda / chain.S5};
+      const double l = shape.g_star / (W(shape.x_cut) - W(0.));
+      return {1. / shape.g_star, l, 1. / (l * (1. + w(r_d)))};
     }
-  } // namespace
+  const PaperChain chain;
+  const double     lambda = 1.2566 * std::abs(chain.W17) / std::abs(chain.Ws17);
+  return {(4.1304 / 4.) / chain.S5,
+          10. * chain.S5 / std::abs(chain.W17),
+          (19.7218 / 24.) * lambda / chain.S5};
+}
+} // namespace
 
-
-  const LennardJonesShape &
-  LennardJonesShape::get()
-  {
-    static const LennardJonesShape shape = [] {
-      LennardJonesShape s;
-      s.x_star = bisect([](const double x) { return dg(x); }, 0., 1.);
-      s.g_star = g(s.x_star);
-      s.x_cut  = r_d - r_e;
-      s.y_peak = bisect([](const double y) { return shear(y).dh; }, 0.1, 3.);
-      s.h_max  = shear(s.y_peak).h;
-      s.y_cut  = std::sqrt(r_d * r_d - r_e * r_e);
-      // Secant unloading must not return more energy than went in: the rule
-      // starts where Psi - x T / 2 turns non-negative past the peak.
-      const auto normal_excess = [](const double x) { return W(x) - W(0.) - 0.5 * x * g(x); };
-      const auto shear_excess  = [](const double y) {
-        const ShearValues v = shear(y);
-        return v.potential - 0.5 * y * v.h;
-      };
-      s.x_secant = normal_excess(s.x_star) >= 0. ? s.x_star : bisect(normal_excess, s.x_star, s.x_cut);
-      s.y_secant = shear_excess(s.y_peak) >= 0. ? s.y_peak : bisect(shear_excess, s.y_peak, s.y_cut);
-      return s;
-    }();
-    return shape;
-  }
-
-
-  LennardJonesEnvelope
-  LennardJonesEnvelope::calibrate(const double      tensile_strength,
-                                  const double      mode_I_energy,
-                                  const double      mode_II_energy,
-                                  const double      compression_factor,
-                                  const Calibration calibration)
-  {
-    const LennardJonesShape &shape  = LennardJonesShape::get();
-    const Scales             scales = calibration_scales(calibration);
-
-    LennardJonesEnvelope e;
-    e.K   = scales.K * tensile_strength;
-    e.l   = scales.l * mode_I_energy / tensile_strength;
-    e.K_s = scales.K_s * tensile_strength * mode_II_energy / mode_I_energy;
-    e.W0  = W(0.);
-    e.k0  = e.K * dg(0.) / e.l;
-
-    e.peak_opening   = shape.x_star * e.l;
-    e.peak_slip      = shape.y_peak * e.l;
-    e.cutoff_opening = shape.x_cut * e.l;
-    e.cutoff_slip    = shape.y_cut * e.l;
-    e.secant_opening = shape.x_secant * e.l;
-    e.secant_slip    = shape.y_secant * e.l;
-    e.strength       = e.K * shape.g_star;
-    e.tau_max        = e.K_s * shape.h_max;
-
-    // The slope g' grows without bound towards the pole at x = -a: the cap is
-    // where it reaches compression_factor times its rest value.
-    const double target = compression_factor * dg(0.);
-    const double x_cap =
-      compression_factor > 1. ? bisect([target](const double x) { return dg(x) - target; },
-                                       -a * (1. - 1e-12),
-                                       0.) :
-                                0.;
-    e.dn_cap = x_cap * e.l;
-    e.at_cap = e.tension(e.dn_cap);
-    e.k_cap  = e.at_cap.stiffness;
-    return e;
-  }
-
-
-  double
-  LennardJonesEnvelope::shear_energy_for_strength(const double      tau_max,
-                                                  const double      tensile_strength,
-                                                  const double      mode_I_energy,
-                                                  const Calibration calibration)
-  {
-    return tau_max * mode_I_energy /
-           (calibration_scales(calibration).K_s * LennardJonesShape::get().h_max * tensile_strength);
-  }
-
-
-  template <int dim>
-  void
-  LennardJones<dim>::declare_parameters(dealii::ParameterHandler &prm)
-  {
-    using dealii::Patterns::Double;
-    prm.enter_subsection("Lennard-Jones");
-    prm.declare_entry("Tensile strength",
-                      "1e6",
-                      Double(0.),
-                      "Tensile strength sigma_t: the peak of the normal traction with the exact "
-                      "calibration [Pa]; range > 0.");
-    prm.declare_entry("Mode I fracture energy",
-                      "100",
-                      Double(0.),
-                      "G_I: the area under the normal traction up to the cut-off [J/m^2]; range > 0.");
-    prm.declare_entry("Mode II fracture energy",
-                      "1000",
-                      Double(0.),
-                      "G_II: the area under the shear traction up to the cut-off [J/m^2]; range > 0. "
-                      "Give either this or 'Shear strength', never both.",
-                      true);
-    prm.declare_entry("Shear strength",
-                      "0",
-                      Double(0.),
-                      "Peak shear traction tau_max, an alternative to 'Mode II fracture energy' "
-                      "[Pa]; range >= 0, 0 = not given. The LJ shear law has no independent "
-                      "strength: G_II = tau_max G_I / (0.4753088 sigma_t) with the exact calibration.",
-                      true);
-    prm.declare_entry("Calibration",
-                      "exact",
-                      dealii::Patterns::Selection("exact|paper"),
-                      "How K, l and K_s follow from sigma_t, G_I, G_II: 'exact' (peak = sigma_t, "
-                      "areas = G_I and G_II) or 'paper' (the paper's literal chain of Eqs. 17-45, "
-                      "peak 1.0132 sigma_t, normal area 0.99969 G_I).");
-    ContactParameters::declare_parameters(prm, "30");
-    prm.leave_subsection();
-  }
-
-
-  template <int dim>
-  void
-  LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    const std::string path = "Cohesive law/Lennard-Jones";
-    // Which of the two shear inputs the file set: only entries declared as
-    // mandatory are tracked, and ParameterHandler reports the unset ones by
-    // their mangled path (non-alphanumerics as _xx hex codes).
-    const auto was_set = [&prm](const std::string &entry) {
-      std::string mangled;
-      for (const char c : "Cohesive law.Lennard-Jones." + entry)
-        if (std::isalnum(static_cast<unsigned char>(c)) || c == '.')
-          mangled += c;
-        else
-          {
-            char code[4];
-            std::snprintf(code, sizeof(code), "_%02x", static_cast<unsigned char>(c));
-            mangled += code;
-          }
-      return prm.get_entries_wrongly_not_set().count(mangled) == 0;
+const LennardJonesShape &
+LennardJonesShape::get()
+{
+  static const LennardJonesShape shape = [] {
+    LennardJonesShape s;
+    s.x_star = bisect([](const double x) { return dg(x); }, 0., 1.);
+    s.g_star = g(s.x_star);
+    s.x_cut  = r_d - r_e;
+    s.y_peak = bisect([](const double y) { return shear(y).dh; }, 0.1, 3.);
+    s.h_max  = shear(s.y_peak).h;
+    s.y_cut  = std::sqrt(r_d * r_d - r_e * r_e);
+    // Secant unloading must not return more energy than went in: the rule
+    // starts where Psi - x T / 2 turns non-negative past the peak.
+    const auto normal_excess = [](const double x) { return W(x) - W(0.) - 0.5 * x * g(x); };
+    const auto shear_excess  = [](const double y) {
+      const ShearValues v = shear(y);
+      return v.potential - 0.5 * y * v.h;
     };
+    s.x_secant =
+        normal_excess(s.x_star) >= 0. ? s.x_star : bisect(normal_excess, s.x_star, s.x_cut);
+    s.y_secant = shear_excess(s.y_peak) >= 0. ? s.y_peak : bisect(shear_excess, s.y_peak, s.y_cut);
+    return s;
+  }();
+  return shape;
+}
 
-    prm.enter_subsection("Lennard-Jones");
-    const double tensile_strength = prm.get_double("Tensile strength");
-    const double mode_I_energy    = prm.get_double("Mode I fracture energy");
-    double       mode_II_energy   = prm.get_double("Mode II fracture energy");
-    const double tau_max          = prm.get_double("Shear strength");
-    const Calibration chosen =
-      prm.get("Calibration") == "paper" ? Calibration::paper : Calibration::exact;
-    ContactParameters contact;
-    contact.parse_parameters(prm, path);
-    prm.leave_subsection();
-
-    check_entry(tensile_strength > 0., path + "/Tensile strength", tensile_strength, "> 0 (Pa)");
-    check_entry(mode_I_energy > 0., path + "/Mode I fracture energy", mode_I_energy, "> 0 (J/m^2)");
-    check_entry(!(tau_max > 0. && was_set("Mode II fracture energy")),
-                path + "/Shear strength",
-                tau_max,
-                "0 when 'Mode II fracture energy' is given (give one of the two, not both)");
-    if (tau_max > 0.)
-      mode_II_energy = LennardJonesEnvelope::shear_energy_for_strength(tau_max,
-                                                                       tensile_strength,
-                                                                       mode_I_energy,
-                                                                       chosen);
-    check_entry(mode_II_energy > 0.,
-                path + "/Mode II fracture energy",
-                mode_II_energy,
-                "> 0 (J/m^2)");
-
-    initialize(tensile_strength,
-               mode_I_energy,
-               mode_II_energy,
-               contact.friction_angle,
-               contact.compression_factor,
-               contact.stick_factor,
-               chosen);
-  }
-
-
-  template <int dim>
-  void
-  LennardJones<dim>::initialize(const double      tensile_strength,
+LennardJonesEnvelope
+LennardJonesEnvelope::calibrate(const double      tensile_strength,
                                 const double      mode_I_energy,
                                 const double      mode_II_energy,
-                                const double      friction_angle,
                                 const double      compression_factor,
-                                const double      stick_factor,
-                                const Calibration calibration_)
-  {
-    sigma_t        = tensile_strength;
-    G_I            = mode_I_energy;
-    G_II           = mode_II_energy;
-    calibration    = calibration_;
-    this->envelope = LennardJonesEnvelope::calibrate(
+                                const Calibration calibration)
+{
+  const LennardJonesShape &shape  = LennardJonesShape::get();
+  const Scales             scales = calibration_scales(calibration);
+
+  LennardJonesEnvelope e;
+  e.K   = scales.K * tensile_strength;
+  e.l   = scales.l * mode_I_energy / tensile_strength;
+  e.K_s = scales.K_s * tensile_strength * mode_II_energy / mode_I_energy;
+  e.W0  = W(0.);
+  e.k0  = e.K * dg(0.) / e.l;
+
+  e.peak_opening   = shape.x_star * e.l;
+  e.peak_slip      = shape.y_peak * e.l;
+  e.cutoff_opening = shape.x_cut * e.l;
+  e.cutoff_slip    = shape.y_cut * e.l;
+  e.secant_opening = shape.x_secant * e.l;
+  e.secant_slip    = shape.y_secant * e.l;
+  e.strength       = e.K * shape.g_star;
+  e.tau_max        = e.K_s * shape.h_max;
+
+  // The slope g' grows without bound towards the pole at x = -a: the cap is
+  // where it reaches compression_factor times its rest value.
+  const double target = compression_factor * dg(0.);
+  const double x_cap =
+      compression_factor > 1.
+          ? bisect([target](const double x) { return dg(x) - target; }, -a * (1. - 1e-12), 0.)
+          : 0.;
+  e.dn_cap = x_cap * e.l;
+  e.at_cap = e.tension(e.dn_cap);
+  e.k_cap  = e.at_cap.stiffness;
+  return e;
+}
+
+double
+LennardJonesEnvelope::shear_energy_for_strength(const double      tau_max,
+                                                const double      tensile_strength,
+                                                const double      mode_I_energy,
+                                                const Calibration calibration)
+{
+  return tau_max * mode_I_energy /
+         (calibration_scales(calibration).K_s * LennardJonesShape::get().h_max * tensile_strength);
+}
+
+template <int dim>
+void
+LennardJones<dim>::declare_parameters(dealii::ParameterHandler &prm)
+{
+  using dealii::Patterns::Double;
+  prm.enter_subsection("Lennard-Jones");
+  prm.declare_entry("Tensile strength",
+                    "1e6",
+                    Double(0.),
+                    "Tensile strength sigma_t: the peak of the normal traction with the exact "
+                    "calibration [Pa]; range > 0.");
+  prm.declare_entry(
+      "Mode I fracture energy",
+      "100",
+      Double(0.),
+      "G_I: the area under the normal traction up to the cut-off [J/m^2]; range > 0.");
+  prm.declare_entry("Mode II fracture energy",
+                    "1000",
+                    Double(0.),
+                    "G_II: the area under the shear traction up to the cut-off [J/m^2]; range > 0. "
+                    "Give either this or 'Shear strength', never both.",
+                    true);
+  prm.declare_entry(
+      "Shear strength",
+      "0",
+      Double(0.),
+      "Peak shear traction tau_max, an alternative to 'Mode II fracture energy' "
+      "[Pa]; range >= 0, 0 = not given. The LJ shear law has no independent "
+      "strength: G_II = tau_max G_I / (0.4753088 sigma_t) with the exact calibration.",
+      true);
+  prm.declare_entry("Calibration",
+                    "exact",
+                    dealii::Patterns::Selection("exact|paper"),
+                    "How K, l and K_s follow from sigma_t, G_I, G_II: 'exact' (peak = sigma_t, "
+                    "areas = G_I and G_II) or 'paper' (the paper's literal chain of Eqs. 17-45, "
+                    "peak 1.0132 sigma_t, normal area 0.99969 G_I).");
+  ContactParameters::declare_parameters(prm, "30");
+  prm.leave_subsection();
+}
+
+template <int dim>
+void
+LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm)
+{
+  const std::string path = "Cohesive law/Lennard-Jones";
+  // Which of the two shear inputs the file set: only entries declared as
+  // mandatory are tracked, and ParameterHandler reports the unset ones by
+  // their mangled path (non-alphanumerics as _xx hex codes).
+  const auto was_set = [&prm](const std::string &entry) {
+    std::string mangled;
+    for (const char c : "Cohesive law.Lennard-Jones." + entry)
+      if (std::isalnum(static_cast<unsigned char>(c)) || c == '.')
+        mangled += c;
+      else
+        {
+          char code[4];
+          std::snprintf(code, sizeof(code), "_%02x", static_cast<unsigned char>(c));
+          mangled += code;
+        }
+    return prm.get_entries_wrongly_not_set().count(mangled) == 0;
+  };
+
+  prm.enter_subsection("Lennard-Jones");
+  const double      tensile_strength = prm.get_double("Tensile strength");
+  const double      mode_I_energy    = prm.get_double("Mode I fracture energy");
+  double            mode_II_energy   = prm.get_double("Mode II fracture energy");
+  const double      tau_max          = prm.get_double("Shear strength");
+  const Calibration chosen =
+      prm.get("Calibration") == "paper" ? Calibration::paper : Calibration::exact;
+  ContactParameters contact;
+  contact.parse_parameters(prm, path);
+  prm.leave_subsection();
+
+  check_entry(tensile_strength > 0., path + "/Tensile strength", tensile_strength, "> 0 (Pa)");
+  check_entry(mode_I_energy > 0., path + "/Mode I fracture energy", mode_I_energy, "> 0 (J/m^2)");
+  check_entry(!(tau_max > 0. && was_set("Mode II fracture energy")),
+              path + "/Shear strength",
+              tau_max,
+              "0 when 'Mode II fracture energy' is given (give one of the two, not both)");
+  if (tau_max > 0.)
+    mode_II_energy = LennardJonesEnvelope::shear_energy_for_strength(
+        tau_max, tensile_strength, mode_I_energy, chosen);
+  check_entry(
+      mode_II_energy > 0., path + "/Mode II fracture energy", mode_II_energy, "> 0 (J/m^2)");
+
+  initialize(tensile_strength,
+             mode_I_energy,
+             mode_II_energy,
+             contact.friction_angle,
+             contact.compression_factor,
+             contact.stick_factor,
+             chosen);
+}
+
+template <int dim>
+void
+LennardJones<dim>::initialize(const double      tensile_strength,
+                              const double      mode_I_energy,
+                              const double      mode_II_energy,
+                              const double      friction_angle,
+                              const double      compression_factor,
+                              const double      stick_factor,
+                              const Calibration calibration_)
+{
+  sigma_t        = tensile_strength;
+  G_I            = mode_I_energy;
+  G_II           = mode_II_energy;
+  calibration    = calibration_;
+  this->envelope = LennardJonesEnvelope::calibrate(
       tensile_strength, mode_I_energy, mode_II_energy, compression_factor, calibration);
-    this->set_friction(friction_angle, stick_factor * this->envelope.k0);
-  }
+  this->set_friction(friction_angle, stick_factor * this->envelope.k0);
+}
 
+template <int dim>
+double
+LennardJones<dim>::tensile_strength() const
+{
+  return this->envelope.strength;
+}
 
-  template <int dim>
-  double
-  LennardJones<dim>::tensile_strength() const
-  {
-    return this->envelope.strength;
-  }
+template <int dim>
+double
+LennardJones<dim>::initial_normal_stiffness() const
+{
+  return this->envelope.k0;
+}
 
-  template <int dim>
-  double
-  LennardJones<dim>::initial_normal_stiffness() const
-  {
-    return this->envelope.k0;
-  }
+template <int dim>
+double
+LennardJones<dim>::peak_opening() const
+{
+  return this->envelope.peak_opening;
+}
 
-  template <int dim>
-  double
-  LennardJones<dim>::peak_opening() const
-  {
-    return this->envelope.peak_opening;
-  }
+template <int dim>
+double
+LennardJones<dim>::cutoff_opening() const
+{
+  return this->envelope.cutoff_opening;
+}
 
-  template <int dim>
-  double
-  LennardJones<dim>::cutoff_opening() const
-  {
-    return this->envelope.cutoff_opening;
-  }
+template <int dim>
+double
+LennardJones<dim>::mode_I_fracture_energy() const
+{
+  return G_I;
+}
 
-  template <int dim>
-  double
-  LennardJones<dim>::mode_I_fracture_energy() const
-  {
-    return G_I;
-  }
+template <int dim>
+double
+LennardJones<dim>::mode_II_fracture_energy() const
+{
+  return G_II;
+}
 
-  template <int dim>
-  double
-  LennardJones<dim>::mode_II_fracture_energy() const
-  {
-    return G_II;
-  }
+template <int dim>
+double
+LennardJones<dim>::shear_strength() const
+{
+  return this->envelope.tau_max;
+}
 
-  template <int dim>
-  double
-  LennardJones<dim>::shear_strength() const
-  {
-    return this->envelope.tau_max;
-  }
+template <int dim>
+std::vector<std::pair<std::string, double>>
+LennardJones<dim>::constants() const
+{
+  const LennardJonesEnvelope &e = this->envelope;
+  return {{"K", e.K},
+          {"l", e.l},
+          {"K_s", e.K_s},
+          {"peak_opening", e.peak_opening},
+          {"k0", e.k0},
+          {"cutoff_opening", e.cutoff_opening},
+          {"tau_max", e.tau_max},
+          {"shear_peak_slip", e.peak_slip},
+          {"cutoff_slip", e.cutoff_slip},
+          {"secant_unloading_slip", e.secant_slip},
+          {"peak_traction", e.strength},
+          {"mode_II_fracture_energy", G_II},
+          {"compression_cap_opening", e.dn_cap},
+          {"compression_cap_traction", e.at_cap.traction},
+          {"friction_coefficient", this->friction_coefficient()}};
+}
 
-  template <int dim>
-  std::vector<std::pair<std::string, double>>
-  LennardJones<dim>::constants() const
-  {
-    const LennardJonesEnvelope &e = this->envelope;
-    return {{"K", e.K},
-            {"l", e.l},
-            {"K_s", e.K_s},
-            {"peak_opening", e.peak_opening},
-            {"k0", e.k0},
-            {"cutoff_opening", e.cutoff_opening},
-            {"tau_max", e.tau_max},
-            {"shear_peak_slip", e.peak_slip},
-            {"cutoff_slip", e.cutoff_slip},
-            {"secant_unloading_slip", e.secant_slip},
-            {"peak_traction", e.strength},
-            {"mode_II_fracture_energy", G_II},
-            {"compression_cap_opening", e.dn_cap},
-            {"compression_cap_traction", e.at_cap.traction},
-            {"friction_coefficient", this->friction_coefficient()}};
-  }
+template class LennardJones<2>;
+template class LennardJones<3>;
 
-  template class LennardJones<2>;
-  template class LennardJones<3>;
-
-  LJCZ_REGISTER_COHESIVE_LAW(LennardJones,
-                             "lennard-jones",
-                             "the Lennard-Jones law of Lin et al. (2021), calibrated by tensile "
-                             "strength and Mode I and II fracture energies (subsection "
-                             "Lennard-Jones).")
+LJCZ_REGISTER_COHESIVE_LAW(LennardJones,
+                           "lennard-jones",
+                           "the Lennard-Jones law of Lin et al. (2021), calibrated by tensile "
+                           "strength and Mode I and II fracture energies (subsection "
+                           "Lennard-Jones).")
 } // namespace ljcz::CohesiveLaws

@@ -6,142 +6,162 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cmath>
+
 namespace ljcz::Scenes
 {
-  void
-  MeshedSceneParameters::declare_parameters(dealii::ParameterHandler &prm,
-                                            const std::string        &initial_increment,
-                                            const std::string        &maximum_increment)
-  {
-    prm.declare_entry("Dimension",
-                      "2",
-                      dealii::Patterns::Integer(2, 3),
-                      "Space dimension: 2 (plane strain, per the thickness) or 3 [-].");
-    prm.declare_entry("Output interval",
-                      "0",
-                      dealii::Patterns::Integer(0),
-                      "Write solution and interface fields every this many steps and at the end; "
-                      "0 = only at the end [-].");
-    ElasticMaterial::declare_parameters(prm);
-    CohesiveLaws::declare_parameters(prm);
-    DiscretizationParameters::declare_parameters(prm);
-    NewtonParameters::declare_parameters(prm);
-    LinearSolverParameters::declare_parameters(prm);
-    PathFollowingParameters::declare_parameters(prm, initial_increment, maximum_increment);
-  }
+void
+MeshedSceneParameters::declare_parameters(dealii::ParameterHandler &prm,
+                                          const std::string        &initial_increment,
+                                          const std::string        &maximum_increment)
+{
+  prm.declare_entry("Dimension",
+                    "2",
+                    dealii::Patterns::Integer(2, 3),
+                    "Space dimension: 2 (plane strain, per the thickness) or 3 [-].");
+  prm.declare_entry("Output interval",
+                    "0",
+                    dealii::Patterns::Integer(0),
+                    "Write solution and interface fields every this many steps and at the end; "
+                    "0 = only at the end [-].");
+  ElasticMaterial::declare_parameters(prm);
+  CohesiveLaws::declare_parameters(prm);
+  DiscretizationParameters::declare_parameters(prm);
+  NewtonParameters::declare_parameters(prm);
+  LinearSolverParameters::declare_parameters(prm);
+  PathFollowingParameters::declare_parameters(prm, initial_increment, maximum_increment);
+}
 
-  void
-  MeshedSceneParameters::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    dimension        = prm.get_integer("Dimension");
-    output_interval  = prm.get_integer("Output interval");
-    output_directory = Scenes::output_directory(prm);
-    material.parse_parameters(prm);
-    discretization.parse_parameters(prm);
-    newton.parse_parameters(prm);
-    linear_solver.parse_parameters(prm);
-    path_following.parse_parameters(prm);
-  }
+void
+MeshedSceneParameters::parse_parameters(dealii::ParameterHandler &prm)
+{
+  dimension        = prm.get_integer("Dimension");
+  output_interval  = prm.get_integer("Output interval");
+  output_directory = Scenes::output_directory(prm);
+  material.parse_parameters(prm);
+  discretization.parse_parameters(prm);
+  newton.parse_parameters(prm);
+  linear_solver.parse_parameters(prm);
+  path_following.parse_parameters(prm);
+}
 
+void
+check_block_geometry(const double       width,
+                     const double       height,
+                     const double       thickness,
+                     const double       interface_height,
+                     const unsigned int cells_y)
+{
+  check_entry(width > 0., "Geometry/Width", width, "> 0 (m)");
+  check_entry(height > 0., "Geometry/Height", height, "> 0 (m)");
+  check_entry(thickness > 0., "Geometry/Thickness", thickness, "> 0 (m)");
+  check_entry(interface_height > 0. && interface_height < height,
+              "Geometry/Interface height",
+              interface_height,
+              "a value strictly between 0 and Height (the interface must cross the body)");
+  if (cells_y == 0)
+    return;
+  const double rows = interface_height / height * cells_y;
+  check_entry(std::abs(rows - std::round(rows)) < 1e-9 * cells_y,
+              "Geometry/Interface height",
+              interface_height,
+              "a mesh line: Interface height / Height * Cells along height must be an integer");
+}
 
-  template <int dim>
-  MeshedRun<dim>::MeshedRun(const MeshedSceneParameters &parameters, dealii::ParameterHandler &prm)
-    : parameters(parameters)
-    , cohesive_law(CohesiveLaws::create_cohesive_law<dim>(prm))
-    , dg(std::make_unique<DGModel<dim>>(MPI_COMM_WORLD,
-                                        parameters.material,
-                                        cohesive_law,
-                                        parameters.discretization))
-  {}
+template <int dim>
+MeshedRun<dim>::MeshedRun(const MeshedSceneParameters &parameters, dealii::ParameterHandler &prm)
+    : parameters(parameters), cohesive_law(CohesiveLaws::create_cohesive_law<dim>(prm)),
+      dg(std::make_unique<DGModel<dim>>(
+          MPI_COMM_WORLD, parameters.material, cohesive_law, parameters.discretization))
+{
+}
 
-  template <int dim>
-  DGModel<dim> &
-  MeshedRun<dim>::model()
-  {
-    return *dg;
-  }
+template <int dim>
+DGModel<dim> &
+MeshedRun<dim>::model()
+{
+  return *dg;
+}
 
-  template <int dim>
-  const CohesiveLaws::CohesiveLaw<dim> &
-  MeshedRun<dim>::law() const
-  {
-    return *cohesive_law;
-  }
+template <int dim>
+const CohesiveLaws::CohesiveLaw<dim> &
+MeshedRun<dim>::law() const
+{
+  return *cohesive_law;
+}
 
-  template <int dim>
-  bool
-  MeshedRun<dim>::run(const std::string                                                &scene,
-                      const ModelDescription<dim>                                      &description,
-                      const std::vector<LoadStage>                                     &stages,
-                      const std::function<void(const RunResults<dim> &, JsonObject &)> &figures)
-  {
-    prepare_output_directory(parameters.output_directory);
-    dg->setup(description);
+template <int dim>
+bool
+MeshedRun<dim>::run(const std::string                                                &scene,
+                    const ModelDescription<dim>                                      &description,
+                    const std::vector<LoadStage>                                     &stages,
+                    const std::function<void(const RunResults<dim> &, JsonObject &)> &figures)
+{
+  prepare_output_directory(parameters.output_directory);
+  dg->setup(description);
 
-    // Condense when the cohesive-face dofs are a small part of the problem.
-    const double interface_dofs =
-      dealii::Utilities::MPI::sum(double(dg->interface().n_faces() *
-                                         dg->interface().dofs_per_face()),
-                                  dg->communicator());
-    const std::string &strategy = parameters.linear_solver.strategy;
-    const bool         condense =
+  // Condense when the cohesive-face dofs are a small part of the problem.
+  const double interface_dofs = dealii::Utilities::MPI::sum(
+      double(dg->interface().n_faces() * dg->interface().dofs_per_face()), dg->communicator());
+  const std::string &strategy = parameters.linear_solver.strategy;
+  const bool         condense =
       strategy == "condensed" ||
       (strategy == "automatic" && interface_dofs > 0. && interface_dofs <= 4000. &&
        interface_dofs <= 0.25 * dg->dof_handler().n_dofs());
-    if (condense)
-      {
-        CondensedSystem<dim> system(*dg);
-        return drive(system, scene, stages, figures);
-      }
-    SparseSystem<dim> system(*dg, parameters.linear_solver.direct_solver);
-    return drive(system, scene, stages, figures);
-  }
+  if (condense)
+    {
+      CondensedSystem<dim> system(*dg);
+      return drive(system, scene, stages, figures);
+    }
+  SparseSystem<dim> system(*dg, parameters.linear_solver.direct_solver);
+  return drive(system, scene, stages, figures);
+}
 
-  template <int dim>
-  template <class System>
-  bool
-  MeshedRun<dim>::drive(System                                                           &system,
-                        const std::string                                                &scene,
-                        const std::vector<LoadStage>                                     &stages,
-                        const std::function<void(const RunResults<dim> &, JsonObject &)> &figures)
-  {
-    QuasiStaticSolver<dim, System> solver(system,
-                                          parameters.newton,
-                                          parameters.path_following,
-                                          parameters.output_directory,
-                                          parameters.output_interval,
-                                          clock);
-    solver.out() << "Scene '" << scene << "': " << dg->dof_handler().n_dofs() << " dofs, "
-                 << dg->dof_handler().get_triangulation().n_global_active_cells() << " cells, "
-                 << dealii::Utilities::MPI::sum(dg->interface().n_faces(), dg->communicator())
-                 << " cohesive faces, " << dg->n_bonded_faces() << " bonded faces" << std::endl;
+template <int dim>
+template <class System>
+bool
+MeshedRun<dim>::drive(System                                                           &system,
+                      const std::string                                                &scene,
+                      const std::vector<LoadStage>                                     &stages,
+                      const std::function<void(const RunResults<dim> &, JsonObject &)> &figures)
+{
+  QuasiStaticSolver<dim, System> solver(system,
+                                        parameters.newton,
+                                        parameters.path_following,
+                                        parameters.output_directory,
+                                        parameters.output_interval,
+                                        clock);
+  solver.out() << "Scene '" << scene << "': " << dg->dof_handler().n_dofs() << " dofs, "
+               << dg->dof_handler().get_triangulation().n_global_active_cells() << " cells, "
+               << dealii::Utilities::MPI::sum(dg->interface().n_faces(), dg->communicator())
+               << " cohesive faces, " << dg->n_bonded_faces() << " bonded faces" << std::endl;
 
-    bool finished = true;
-    for (const LoadStage &stage : stages)
-      if (!(finished = solver.run_stage(stage)))
-        break;
-    solver.write_fields();
+  bool finished = true;
+  for (const LoadStage &stage : stages)
+    if (!(finished = solver.run_stage(stage)))
+      break;
+  solver.write_fields();
 
-    const RunResults<dim> results{*dg,
-                                  solver.peak_force(),
-                                  solver.displacement_at_peak(),
-                                  solver.current(),
-                                  dim == 2 ? dg->description().thickness : 1.,
-                                  solver.forces_at_peak()};
-    JsonObject summary = solver.summary(scene, finished);
-    JsonObject scene_figures;
-    figures(results, scene_figures);
-    summary.add("figures", scene_figures);
-    if (dealii::Utilities::MPI::this_mpi_process(dg->communicator()) == 0)
-      write_json_file(parameters.output_directory + "/summary.json", summary);
+  const RunResults<dim> results{*dg,
+                                solver.peak_force(),
+                                solver.displacement_at_peak(),
+                                solver.current(),
+                                dim == 2 ? dg->description().thickness : 1.,
+                                solver.forces_at_peak()};
+  JsonObject            summary = solver.summary(scene, finished);
+  JsonObject            scene_figures;
+  figures(results, scene_figures);
+  summary.add("figures", scene_figures);
+  if (dealii::Utilities::MPI::this_mpi_process(dg->communicator()) == 0)
+    write_json_file(parameters.output_directory + "/summary.json", summary);
 
-    solver.out() << (finished ? "Finished: " : "Stopped: ") << solver.message() << " after "
-                 << solver.steps() << " steps, " << solver.total_iterations()
-                 << " Newton iterations, " << solver.wall_seconds() << " s. Results in "
-                 << parameters.output_directory << "/" << std::endl;
-    return finished;
-  }
+  solver.out() << (finished ? "Finished: " : "Stopped: ") << solver.message() << " after "
+               << solver.steps() << " steps, " << solver.total_iterations()
+               << " Newton iterations, " << solver.wall_seconds() << " s. Results in "
+               << parameters.output_directory << "/" << std::endl;
+  return finished;
+}
 
-  template class MeshedRun<2>;
-  template class MeshedRun<3>;
+template class MeshedRun<2>;
+template class MeshedRun<3>;
 } // namespace ljcz::Scenes

@@ -7,271 +7,277 @@
 
 namespace ljcz
 {
-  namespace
-  {
-    /// Rows: the normal, then the tangent(s) of the local frame.
-    template <int dim>
-    dealii::Tensor<2, dim>
-    local_frame(const dealii::Tensor<1, dim> &normal)
+namespace
+{
+/// Rows: the normal, then the tangent(s) of the local frame.
+template <int dim>
+dealii::Tensor<2, dim>
+local_frame(const dealii::Tensor<1, dim> &normal)
+{
+  dealii::Tensor<2, dim> frame;
+  frame[0] = normal;
+  if constexpr (dim == 2)
     {
-      dealii::Tensor<2, dim> frame;
-      frame[0] = normal;
-      if constexpr (dim == 2)
-        {
-          frame[1][0] = -normal[1];
-          frame[1][1] = normal[0];
-        }
-      else
-        {
-          // Cross with the axis least aligned with the normal: never degenerate.
-          unsigned int axis = 0;
-          for (unsigned int d = 1; d < dim; ++d)
-            if (std::abs(normal[d]) < std::abs(normal[axis]))
-              axis = d;
-          dealii::Tensor<1, dim> e;
-          e[axis]                     = 1.;
-          dealii::Tensor<1, dim> t1 = dealii::cross_product_3d(normal, e);
-          t1 /= t1.norm();
-          frame[1] = t1;
-          frame[2] = dealii::cross_product_3d(normal, t1);
-        }
-      return frame;
+      frame[1][0] = -normal[1];
+      frame[1][1] = normal[0];
     }
-  } // namespace
+  else
+    {
+      // Cross with the axis least aligned with the normal: never degenerate.
+      unsigned int axis = 0;
+      for (unsigned int d = 1; d < dim; ++d)
+        if (std::abs(normal[d]) < std::abs(normal[axis]))
+          axis = d;
+      dealii::Tensor<1, dim> e;
+      e[axis]                   = 1.;
+      dealii::Tensor<1, dim> t1 = dealii::cross_product_3d(normal, e);
+      t1 /= t1.norm();
+      frame[1] = t1;
+      frame[2] = dealii::cross_product_3d(normal, t1);
+    }
+  return frame;
+}
+} // namespace
 
+template <int dim>
+void
+CohesiveInterface<dim>::initialize(const dealii::Mapping<dim>                           &mapping,
+                                   const dealii::FiniteElement<dim>                     &fe,
+                                   const dealii::Quadrature<dim - 1>                    &quadrature,
+                                   const std::vector<FaceReference<dim>>                &faces,
+                                   std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law_)
+{
+  law = law_;
+  n_q = quadrature.size();
+  face_dofs.clear();
+  vertices.clear();
+  face_cells.clear();
+  basis.clear();
+  weights.clear();
+  locations.clear();
 
-  template <int dim>
-  void
-  CohesiveInterface<dim>::initialize(const dealii::Mapping<dim>            &mapping,
-                                     const dealii::FiniteElement<dim>      &fe,
-                                     const dealii::Quadrature<dim - 1>     &quadrature,
-                                     const std::vector<FaceReference<dim>> &faces,
-                                     std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law_)
-  {
-    law = law_;
-    n_q = quadrature.size();
-    face_dofs.clear();
-    vertices.clear();
-    face_cells.clear();
-    basis.clear();
-    weights.clear();
-    locations.clear();
-
-    dealii::FEInterfaceValues<dim> fiv(mapping,
-                                       fe,
-                                       quadrature,
-                                       dealii::update_values | dealii::update_JxW_values |
+  dealii::FEInterfaceValues<dim> fiv(mapping,
+                                     fe,
+                                     quadrature,
+                                     dealii::update_values | dealii::update_JxW_values |
                                          dealii::update_normal_vectors |
                                          dealii::update_quadrature_points);
-    n_fd = 0;
-    for (const FaceReference<dim> &face : faces)
-      {
-        fiv.reinit(face.cell,
-                   face.face_no,
-                   dealii::numbers::invalid_unsigned_int,
-                   face.neighbor,
-                   face.neighbor_face_no,
-                   dealii::numbers::invalid_unsigned_int);
-        const auto interface_dofs = fiv.get_interface_dof_indices();
+  n_fd = 0;
+  for (const FaceReference<dim> &face : faces)
+    {
+      fiv.reinit(face.cell,
+                 face.face_no,
+                 dealii::numbers::invalid_unsigned_int,
+                 face.neighbor,
+                 face.neighbor_face_no,
+                 dealii::numbers::invalid_unsigned_int);
+      const auto interface_dofs = fiv.get_interface_dof_indices();
 
-        std::vector<dealii::types::global_dof_index> kept;
-        std::vector<std::vector<dealii::Tensor<1, dim>>> kept_basis(n_q);
-        for (unsigned int i = 0; i < fiv.n_current_interface_dofs(); ++i)
-          {
-            // DG: each interface dof lives on exactly one of the two cells.
-            const auto         local_dofs = fiv.interface_dof_to_dof_indices(i);
-            const unsigned int local =
-              local_dofs[0] != dealii::numbers::invalid_unsigned_int ? local_dofs[0] : local_dofs[1];
-            const unsigned int component = fe.system_to_component_index(local).first;
-            bool on_face = false;
-            for (unsigned int q = 0; q < n_q; ++q)
-              on_face |= std::abs(fiv.jump_in_shape_values(i, q, component)) > 1e-12;
-            if (!on_face)
-              continue;
-            kept.push_back(interface_dofs[i]);
-            for (unsigned int q = 0; q < n_q; ++q)
-              {
-                const dealii::Tensor<2, dim> frame = local_frame(fiv.normal(q));
-                // jump_in_shape_values is cell 0 minus cell 1: the opening needs the opposite.
-                const double value = -fiv.jump_in_shape_values(i, q, component);
-                dealii::Tensor<1, dim> b;
-                for (unsigned int k = 0; k < dim; ++k)
-                  b[k] = value * frame[k][component];
-                kept_basis[q].push_back(b);
-              }
-          }
-        AssertThrow(n_fd == 0 || kept.size() == n_fd,
-                    dealii::ExcMessage("internal: cohesive faces with different numbers of dofs"));
-        n_fd = kept.size();
-        face_dofs.push_back(kept);
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            basis.insert(basis.end(), kept_basis[q].begin(), kept_basis[q].end());
-            weights.push_back(fiv.get_JxW_values()[q]);
-            locations.push_back(fiv.get_quadrature_points()[q]);
-          }
-
-        std::vector<dealii::Point<dim>> corners;
-        for (const unsigned int v : face.cell->face(face.face_no)->vertex_indices())
-          corners.push_back(face.cell->face(face.face_no)->vertex(v));
-        vertices.push_back(corners);
-        face_cells.push_back(
-          {{face.cell->active_cell_index(), face.neighbor->active_cell_index()}});
-      }
-
-    committed.assign(weights.size(), History());
-    trial = committed;
-    stored.assign(weights.size(), 0.);
-    damage.assign(weights.size(), 0.);
-    jumps.assign(weights.size(), dealii::Tensor<1, dim>());
-    tractions.assign(weights.size(), dealii::Tensor<1, dim>());
-    tangents.assign(weights.size(), dealii::Tensor<2, dim>());
-    local_values.resize(n_fd);
-    local_residual.reinit(n_fd);
-    local_tangent.reinit(n_fd, n_fd);
-  }
-
-
-  template <int dim>
-  void
-  CohesiveInterface<dim>::commit()
-  {
-    committed = trial;
-  }
-
-
-  template <int dim>
-  void
-  CohesiveInterface<dim>::reset_trial()
-  {
-    trial = committed;
-  }
-
-
-  template <int dim>
-  double
-  CohesiveInterface<dim>::traction_work(MPI_Comm communicator) const
-  {
-    double work = 0.;
-    for (unsigned int p = 0; p < weights.size(); ++p)
-      work += weights[p] * (tractions[p] * jumps[p]);
-    return dealii::Utilities::MPI::sum(work, communicator);
-  }
-
-
-  template <int dim>
-  bool
-  CohesiveInterface<dim>::advances(MPI_Comm communicator) const
-  {
-    bool advanced = false;
-    for (unsigned int p = 0; p < weights.size() && !advanced; ++p)
-      advanced = trial[p].broken != committed[p].broken ||
-                 trial[p].max_opening > committed[p].max_opening ||
-                 trial[p].max_slip > committed[p].max_slip ||
-                 trial[p].dissipation_friction > committed[p].dissipation_friction;
-    return dealii::Utilities::MPI::logical_or(advanced, communicator);
-  }
-
-
-  template <int dim>
-  InterfaceTotals
-  CohesiveInterface<dim>::totals(MPI_Comm communicator) const
-  {
-    InterfaceTotals local;
-    for (unsigned int p = 0; p < weights.size(); ++p)
-      {
-        const double w = weights[p];
-        local.area += w;
-        local.broken_area += trial[p].broken ? w : 0.;
-        local.stored_energy += w * stored[p];
-        local.dissipation_cohesive += w * trial[p].dissipation_cohesive;
-        local.dissipation_friction += w * trial[p].dissipation_friction;
-        local.normal_force += w * tractions[p][0];
-        local.shear_force += w * tractions[p][1];
-      }
-    std::array<double, 7> values = {{local.area,
-                                     local.broken_area,
-                                     local.stored_energy,
-                                     local.dissipation_cohesive,
-                                     local.dissipation_friction,
-                                     local.normal_force,
-                                     local.shear_force}};
-    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(values.data(), values.size()),
-                                communicator,
-                                dealii::ArrayView<double>(values.data(), values.size()));
-    return {values[0], values[1], values[2], values[3], values[4], values[5], values[6]};
-  }
-
-
-  template <int dim>
-  void
-  CohesiveInterface<dim>::set_first_global_point(const unsigned int offset)
-  {
-    global_offset = offset;
-  }
-
-
-  template <int dim>
-  std::pair<unsigned int, dealii::Tensor<1, dim>>
-  CohesiveInterface<dim>::largest_jump(const bool slip, MPI_Comm communicator) const
-  {
-    const auto measure = [slip](const dealii::Tensor<1, dim> &jump) {
-      if (!slip)
-        return jump[0];
-      double s = 0.;
-      for (unsigned int d = 1; d < dim; ++d)
-        s += jump[d] * jump[d];
-      return std::sqrt(s);
-    };
-    double       largest = -std::numeric_limits<double>::max();
-    unsigned int where   = dealii::numbers::invalid_unsigned_int;
-    for (unsigned int p = 0; p < weights.size(); ++p)
-      if (!trial[p].broken && measure(jumps[p]) > largest)
+      std::vector<dealii::types::global_dof_index>     kept;
+      std::vector<std::vector<dealii::Tensor<1, dim>>> kept_basis(n_q);
+      for (unsigned int i = 0; i < fiv.n_current_interface_dofs(); ++i)
         {
-          largest = measure(jumps[p]);
-          where   = global_offset + p;
+          // DG: each interface dof lives on exactly one of the two cells.
+          const auto         local_dofs = fiv.interface_dof_to_dof_indices(i);
+          const unsigned int local      = local_dofs[0] != dealii::numbers::invalid_unsigned_int
+                                              ? local_dofs[0]
+                                              : local_dofs[1];
+          const unsigned int component  = fe.system_to_component_index(local).first;
+          bool               on_face    = false;
+          for (unsigned int q = 0; q < n_q; ++q)
+            on_face |= std::abs(fiv.jump_in_shape_values(i, q, component)) > 1e-12;
+          if (!on_face)
+            continue;
+          kept.push_back(interface_dofs[i]);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const dealii::Tensor<2, dim> frame = local_frame(fiv.normal(q));
+              // jump_in_shape_values is cell 0 minus cell 1: the opening needs the opposite.
+              const double           value = -fiv.jump_in_shape_values(i, q, component);
+              dealii::Tensor<1, dim> b;
+              for (unsigned int k = 0; k < dim; ++k)
+                b[k] = value * frame[k][component];
+              kept_basis[q].push_back(b);
+            }
         }
-    const double overall = dealii::Utilities::MPI::max(largest, communicator);
-    // Ties (a uniform interface): the lowest global number wins, on every rank alike.
-    const unsigned int chosen = dealii::Utilities::MPI::min(
+      AssertThrow(n_fd == 0 || kept.size() == n_fd,
+                  dealii::ExcMessage("internal: cohesive faces with different numbers of dofs"));
+      n_fd = kept.size();
+      face_dofs.push_back(kept);
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          basis.insert(basis.end(), kept_basis[q].begin(), kept_basis[q].end());
+          weights.push_back(fiv.get_JxW_values()[q]);
+          locations.push_back(fiv.get_quadrature_points()[q]);
+        }
+
+      std::vector<dealii::Point<dim>> corners;
+      for (const unsigned int v : face.cell->face(face.face_no)->vertex_indices())
+        corners.push_back(face.cell->face(face.face_no)->vertex(v));
+      vertices.push_back(corners);
+      face_cells.push_back({{face.cell->active_cell_index(), face.neighbor->active_cell_index()}});
+    }
+
+  committed.assign(weights.size(), History());
+  trial = committed;
+  stored.assign(weights.size(), 0.);
+  damage.assign(weights.size(), 0.);
+  jumps.assign(weights.size(), dealii::Tensor<1, dim>());
+  tractions.assign(weights.size(), dealii::Tensor<1, dim>());
+  tangents.assign(weights.size(), dealii::Tensor<2, dim>());
+  local_values.resize(n_fd);
+  local_residual.reinit(n_fd);
+  local_tangent.reinit(n_fd, n_fd);
+}
+
+template <int dim>
+void
+CohesiveInterface<dim>::commit()
+{
+  committed = trial;
+}
+
+template <int dim>
+void
+CohesiveInterface<dim>::reset_trial()
+{
+  trial = committed;
+}
+
+template <int dim>
+double
+CohesiveInterface<dim>::dissipation_nearest(const dealii::Point<dim> &location,
+                                            MPI_Comm                  communicator) const
+{
+  double nearest = std::numeric_limits<double>::max();
+  for (const auto &x : locations)
+    nearest = std::min(nearest, x.distance(location));
+  nearest    = dealii::Utilities::MPI::min(nearest, communicator);
+  double sum = 0., count = 0.;
+  for (unsigned int p = 0; p < locations.size(); ++p)
+    if (locations[p].distance(location) <= nearest * (1. + 1e-9) + 1e-15)
+      {
+        sum += trial[p].dissipation_cohesive;
+        count += 1.;
+      }
+  return dealii::Utilities::MPI::sum(sum, communicator) /
+         std::max(1., dealii::Utilities::MPI::sum(count, communicator));
+}
+
+template <int dim>
+double
+CohesiveInterface<dim>::traction_work(MPI_Comm communicator) const
+{
+  double work = 0.;
+  for (unsigned int p = 0; p < weights.size(); ++p)
+    work += weights[p] * (tractions[p] * jumps[p]);
+  return dealii::Utilities::MPI::sum(work, communicator);
+}
+
+template <int dim>
+bool
+CohesiveInterface<dim>::advances(MPI_Comm communicator) const
+{
+  bool advanced = false;
+  for (unsigned int p = 0; p < weights.size() && !advanced; ++p)
+    advanced = trial[p].broken != committed[p].broken ||
+               trial[p].max_opening > committed[p].max_opening ||
+               trial[p].max_slip > committed[p].max_slip ||
+               trial[p].dissipation_friction > committed[p].dissipation_friction;
+  return dealii::Utilities::MPI::logical_or(advanced, communicator);
+}
+
+template <int dim>
+InterfaceTotals
+CohesiveInterface<dim>::totals(MPI_Comm communicator) const
+{
+  InterfaceTotals local;
+  for (unsigned int p = 0; p < weights.size(); ++p)
+    {
+      const double w = weights[p];
+      local.area += w;
+      local.broken_area += trial[p].broken ? w : 0.;
+      local.stored_energy += w * stored[p];
+      local.dissipation_cohesive += w * trial[p].dissipation_cohesive;
+      local.dissipation_friction += w * trial[p].dissipation_friction;
+    }
+  std::array<double, 5> values = {{local.area,
+                                   local.broken_area,
+                                   local.stored_energy,
+                                   local.dissipation_cohesive,
+                                   local.dissipation_friction}};
+  dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(values.data(), values.size()),
+                              communicator,
+                              dealii::ArrayView<double>(values.data(), values.size()));
+  return {values[0], values[1], values[2], values[3], values[4]};
+}
+
+template <int dim>
+void
+CohesiveInterface<dim>::set_first_global_point(const unsigned int offset)
+{
+  global_offset = offset;
+}
+
+template <int dim>
+std::pair<unsigned int, dealii::Tensor<1, dim>>
+CohesiveInterface<dim>::largest_jump(const bool slip, MPI_Comm communicator) const
+{
+  const auto measure = [slip](const dealii::Tensor<1, dim> &jump) {
+    if (!slip)
+      return jump[0];
+    double s = 0.;
+    for (unsigned int d = 1; d < dim; ++d)
+      s += jump[d] * jump[d];
+    return std::sqrt(s);
+  };
+  double       largest = -std::numeric_limits<double>::max();
+  unsigned int where   = dealii::numbers::invalid_unsigned_int;
+  for (unsigned int p = 0; p < weights.size(); ++p)
+    if (!trial[p].broken && measure(jumps[p]) > largest)
+      {
+        largest = measure(jumps[p]);
+        where   = global_offset + p;
+      }
+  const double overall = dealii::Utilities::MPI::max(largest, communicator);
+  // Ties (a uniform interface): the lowest global number wins, on every rank alike.
+  const unsigned int chosen = dealii::Utilities::MPI::min(
       largest == overall ? where : dealii::numbers::invalid_unsigned_int, communicator);
 
-    dealii::Tensor<1, dim> direction;
-    if (chosen == dealii::numbers::invalid_unsigned_int)
-      return {chosen, direction};
-    if (chosen >= global_offset && chosen < global_offset + weights.size())
-      {
-        const dealii::Tensor<1, dim> &jump = jumps[chosen - global_offset];
-        if (!slip)
-          direction[0] = 1.;
-        else
-          {
-            for (unsigned int d = 1; d < dim; ++d)
-              direction[d] = jump[d];
-            if (direction.norm() > 0.)
-              direction /= direction.norm();
-            else
-              direction[1] = 1.;
-          }
-      }
-    for (unsigned int d = 0; d < dim; ++d)
-      direction[d] = dealii::Utilities::MPI::sum(direction[d], communicator);
+  dealii::Tensor<1, dim> direction;
+  if (chosen == dealii::numbers::invalid_unsigned_int)
     return {chosen, direction};
-  }
+  if (chosen >= global_offset && chosen < global_offset + weights.size())
+    {
+      const dealii::Tensor<1, dim> &jump = jumps[chosen - global_offset];
+      if (!slip)
+        direction[0] = 1.;
+      else
+        {
+          for (unsigned int d = 1; d < dim; ++d)
+            direction[d] = jump[d];
+          if (direction.norm() > 0.)
+            direction /= direction.norm();
+          else
+            direction[1] = 1.;
+        }
+    }
+  for (unsigned int d = 0; d < dim; ++d)
+    direction[d] = dealii::Utilities::MPI::sum(direction[d], communicator);
+  return {chosen, direction};
+}
 
+template <int dim>
+double
+CohesiveInterface<dim>::jump_along(const unsigned int            point,
+                                   const dealii::Tensor<1, dim> &direction,
+                                   MPI_Comm                      communicator) const
+{
+  const bool mine = point >= global_offset && point < global_offset + weights.size();
+  return dealii::Utilities::MPI::sum(mine ? jumps[point - global_offset] * direction : 0.,
+                                     communicator);
+}
 
-  template <int dim>
-  double
-  CohesiveInterface<dim>::jump_along(const unsigned int            point,
-                                     const dealii::Tensor<1, dim> &direction,
-                                     MPI_Comm                      communicator) const
-  {
-    const bool mine = point >= global_offset && point < global_offset + weights.size();
-    return dealii::Utilities::MPI::sum(mine ? jumps[point - global_offset] * direction : 0.,
-                                       communicator);
-  }
-
-
-  template class CohesiveInterface<2>;
-  template class CohesiveInterface<3>;
+template class CohesiveInterface<2>;
+template class CohesiveInterface<3>;
 } // namespace ljcz

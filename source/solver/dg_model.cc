@@ -13,496 +13,482 @@
 
 namespace ljcz
 {
-  void
-  DiscretizationParameters::declare_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Discretization");
-    prm.declare_entry("Polynomial degree",
-                      "1",
-                      dealii::Patterns::Integer(1, 4),
-                      "Degree p of the discontinuous FE_DGQ(p) displacement [-]; range 1..4.");
-    prm.declare_entry("Penalty factor",
-                      "10",
-                      dealii::Patterns::Double(0.),
-                      "eta of the bonded (SIPG) faces: penalty = eta (lambda + 2 mu) p (p + 1) / h, "
-                      "with h the cell extent normal to the face [-]; range > 0, about 4 or more "
-                      "for coercivity. Larger values bond more tightly but condition worse.");
-    prm.declare_entry("Interface quadrature",
-                      "lobatto",
-                      dealii::Patterns::Selection("lobatto|gauss"),
-                      "Quadrature of the cohesive faces, p + 1 points per direction: 'lobatto' "
-                      "puts them at the nodes (lumped springs as in CDEM, no traction "
-                      "oscillations with stiff interfaces), 'gauss' is the exact-integration choice.");
-    prm.leave_subsection();
-  }
+void
+DiscretizationParameters::declare_parameters(dealii::ParameterHandler &prm)
+{
+  prm.enter_subsection("Discretization");
+  prm.declare_entry("Polynomial degree",
+                    "1",
+                    dealii::Patterns::Integer(1, 4),
+                    "Degree p of the discontinuous FE_DGQ(p) displacement [-]; range 1..4.");
+  prm.declare_entry("Penalty factor",
+                    "10",
+                    dealii::Patterns::Double(0.),
+                    "eta of the bonded (SIPG) faces: penalty = eta (lambda + 2 mu) p (p + 1) / h, "
+                    "with h the cell extent normal to the face [-]; range > 0, about 4 or more "
+                    "for coercivity. Larger values bond more tightly but condition worse.");
+  prm.declare_entry(
+      "Interface quadrature",
+      "lobatto",
+      dealii::Patterns::Selection("lobatto|gauss"),
+      "Quadrature of the cohesive faces, p + 1 points per direction: 'lobatto' "
+      "puts them at the nodes (lumped springs as in CDEM, no traction "
+      "oscillations with stiff interfaces), 'gauss' is the exact-integration choice.");
+  prm.leave_subsection();
+}
 
-  void
-  DiscretizationParameters::parse_parameters(dealii::ParameterHandler &prm)
-  {
-    prm.enter_subsection("Discretization");
-    degree  = prm.get_integer("Polynomial degree");
-    penalty = prm.get_double("Penalty factor");
-    lobatto = prm.get("Interface quadrature") == "lobatto";
-    prm.leave_subsection();
-    check_entry(penalty > 0., "Discretization/Penalty factor", penalty, "> 0");
-  }
+void
+DiscretizationParameters::parse_parameters(dealii::ParameterHandler &prm)
+{
+  prm.enter_subsection("Discretization");
+  degree  = prm.get_integer("Polynomial degree");
+  penalty = prm.get_double("Penalty factor");
+  lobatto = prm.get("Interface quadrature") == "lobatto";
+  prm.leave_subsection();
+  check_entry(penalty > 0., "Discretization/Penalty factor", penalty, "> 0");
+}
 
+template <int dim>
+DGModel<dim>::DGModel(MPI_Comm                                              communicator,
+                      const ElasticMaterial                                &material,
+                      std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law,
+                      const DiscretizationParameters                       &parameters)
+    : mpi_communicator(communicator), elastic(material), law(law), parameters(parameters),
+      mesh(communicator), fe(dealii::FE_DGQ<dim>(parameters.degree), dim), mapping_q(1), dofs(mesh)
+{
+}
 
-  template <int dim>
-  DGModel<dim>::DGModel(MPI_Comm                                              communicator,
-                        const ElasticMaterial                                &material,
-                        std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law,
-                        const DiscretizationParameters                       &parameters)
-    : mpi_communicator(communicator)
-    , elastic(material)
-    , law(law)
-    , parameters(parameters)
-    , mesh(communicator)
-    , fe(dealii::FE_DGQ<dim>(parameters.degree), dim)
-    , mapping_q(1)
-    , dofs(mesh)
-  {}
+template <int dim>
+dealii::parallel::distributed::Triangulation<dim> &
+DGModel<dim>::triangulation()
+{
+  return mesh;
+}
 
+template <int dim>
+void
+DGModel<dim>::setup(const ModelDescription<dim> &description)
+{
+  model = description;
+  AssertThrow(model.is_cohesive, dealii::ExcMessage("internal: the scene set no cohesive faces"));
+  distribute_dofs();
+  find_faces();
+  assemble_bulk_matrix();
+  locate_constrained_dofs();
+  assemble_traction_loads();
 
-  template <int dim>
-  dealii::parallel::distributed::Triangulation<dim> &
-  DGModel<dim>::triangulation()
-  {
-    return mesh;
-  }
-
-
-  template <int dim>
-  void
-  DGModel<dim>::setup(const ModelDescription<dim> &description)
-  {
-    model = description;
-    AssertThrow(model.is_cohesive, dealii::ExcMessage("internal: the scene set no cohesive faces"));
-    distribute_dofs();
-    find_faces();
-    assemble_bulk_matrix();
-    locate_constrained_dofs();
-    assemble_traction_loads();
-
-    const unsigned int n_q = parameters.degree + 1;
-    const dealii::Quadrature<dim - 1> quadrature =
-      parameters.lobatto ? dealii::Quadrature<dim - 1>(dealii::QGaussLobatto<dim - 1>(n_q)) :
-                           dealii::Quadrature<dim - 1>(dealii::QGauss<dim - 1>(n_q));
-    cohesive.initialize(mapping_q, fe, quadrature, cohesive_faces, law);
-    const unsigned int n_points = cohesive.n_points();
-    unsigned int       offset   = 0;
-    MPI_Exscan(&n_points, &offset, 1, MPI_UNSIGNED, MPI_SUM, mpi_communicator);
-    cohesive.set_first_global_point(
+  const unsigned int                n_q = parameters.degree + 1;
+  const dealii::Quadrature<dim - 1> quadrature =
+      parameters.lobatto ? dealii::Quadrature<dim - 1>(dealii::QGaussLobatto<dim - 1>(n_q))
+                         : dealii::Quadrature<dim - 1>(dealii::QGauss<dim - 1>(n_q));
+  cohesive.initialize(mapping_q, fe, quadrature, cohesive_faces, law);
+  const unsigned int n_points = cohesive.n_points();
+  unsigned int       offset   = 0;
+  MPI_Exscan(&n_points, &offset, 1, MPI_UNSIGNED, MPI_SUM, mpi_communicator);
+  cohesive.set_first_global_point(
       dealii::Utilities::MPI::this_mpi_process(mpi_communicator) == 0 ? 0 : offset);
-  }
+}
 
+template <int dim>
+void
+DGModel<dim>::distribute_dofs()
+{
+  dofs.distribute_dofs(fe);
+  owned = dofs.locally_owned_dofs();
+  dealii::DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+}
 
-  template <int dim>
-  void
-  DGModel<dim>::distribute_dofs()
-  {
-    dofs.distribute_dofs(fe);
-    owned = dofs.locally_owned_dofs();
-    dealii::DoFTools::extract_locally_relevant_dofs(dofs, relevant);
-  }
-
-
-  template <int dim>
-  void
-  DGModel<dim>::find_faces()
-  {
-    cohesive_faces.clear();
-    bonded_faces.clear();
-    for (const auto &cell : dofs.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
-        for (const unsigned int f : cell->face_indices())
-          {
-            if (cell->at_boundary(f))
-              continue;
-            AssertThrow(!cell->neighbor_is_coarser(f) && !cell->neighbor(f)->has_children(),
-                        dealii::ExcMessage("meshes with hanging nodes are not supported"));
-            const auto neighbor = cell->neighbor(f);
-            // Each face is assembled once: by the lower cell id between own
-            // cells, by the lower rank across a partition boundary.
-            const bool mine = neighbor->is_locally_owned() ?
-                                cell->id() < neighbor->id() :
-                                cell->subdomain_id() < neighbor->subdomain_id();
-            if (!mine)
-              continue;
-            const FaceReference<dim> face{cell, f, neighbor, cell->neighbor_of_neighbor(f)};
-            const typename dealii::Triangulation<dim>::active_cell_iterator tria_cell(cell);
-            (model.is_cohesive(tria_cell, f) ? cohesive_faces : bonded_faces).push_back(face);
-          }
-      }
-  }
-
-
-  template <int dim>
-  void
-  DGModel<dim>::assemble_bulk_matrix()
-  {
-    dealii::DynamicSparsityPattern dsp(relevant);
-    dealii::DoFTools::make_flux_sparsity_pattern(dofs, dsp);
-    dealii::SparsityTools::distribute_sparsity_pattern(dsp, owned, mpi_communicator, relevant);
-    bulk.reinit(owned, owned, dsp, mpi_communicator);
-
-    const dealii::FEValuesExtractors::Vector displacement(0);
-    const double lambda = elastic.lambda(), mu = elastic.mu();
-    const auto   stress = [&](const dealii::Tensor<2, dim> &gradient) {
-      const dealii::Tensor<2, dim> strain = 0.5 * (gradient + dealii::transpose(gradient));
-      return lambda * dealii::trace(strain) * dealii::unit_symmetric_tensor<dim>() + 2. * mu * strain;
-    };
-
-    const unsigned int        n_q = parameters.degree + 1;
-    dealii::FEValues<dim>     fe_values(mapping_q,
-                                    fe,
-                                    dealii::QGauss<dim>(n_q),
-                                    dealii::update_gradients | dealii::update_JxW_values);
-    const unsigned int        n_cell_dofs = fe.n_dofs_per_cell();
-    dealii::FullMatrix<double> cell_matrix(n_cell_dofs, n_cell_dofs);
-    std::vector<dealii::types::global_dof_index> cell_dofs(n_cell_dofs);
-    std::vector<dealii::SymmetricTensor<2, dim>> strains(n_cell_dofs);
-    std::vector<double>                          divergences(n_cell_dofs);
-
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
+template <int dim>
+void
+DGModel<dim>::find_faces()
+{
+  cohesive_faces.clear();
+  bonded_faces.clear();
+  for (const auto &cell : dofs.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      for (const unsigned int f : cell->face_indices())
         {
-          fe_values.reinit(cell);
-          cell_matrix = 0.;
-          for (const unsigned int q : fe_values.quadrature_point_indices())
-            {
-              for (unsigned int i = 0; i < n_cell_dofs; ++i)
-                {
-                  strains[i]     = fe_values[displacement].symmetric_gradient(i, q);
-                  divergences[i] = fe_values[displacement].divergence(i, q);
-                }
-              const double JxW = fe_values.JxW(q);
-              for (unsigned int i = 0; i < n_cell_dofs; ++i)
-                for (unsigned int j = 0; j < n_cell_dofs; ++j)
-                  cell_matrix(i, j) +=
+          if (cell->at_boundary(f))
+            continue;
+          AssertThrow(!cell->neighbor_is_coarser(f) && !cell->neighbor(f)->has_children(),
+                      dealii::ExcMessage("meshes with hanging nodes are not supported"));
+          const auto neighbor = cell->neighbor(f);
+          // Each face is assembled once: by the lower cell id between own
+          // cells, by the lower rank across a partition boundary.
+          const bool mine = neighbor->is_locally_owned()
+                                ? cell->id() < neighbor->id()
+                                : cell->subdomain_id() < neighbor->subdomain_id();
+          if (!mine)
+            continue;
+          const FaceReference<dim> face{cell, f, neighbor, cell->neighbor_of_neighbor(f)};
+          const typename dealii::Triangulation<dim>::active_cell_iterator tria_cell(cell);
+          (model.is_cohesive(tria_cell, f) ? cohesive_faces : bonded_faces).push_back(face);
+        }
+    }
+}
+
+template <int dim>
+void
+DGModel<dim>::assemble_bulk_matrix()
+{
+  dealii::DynamicSparsityPattern dsp(relevant);
+  dealii::DoFTools::make_flux_sparsity_pattern(dofs, dsp);
+  dealii::SparsityTools::distribute_sparsity_pattern(dsp, owned, mpi_communicator, relevant);
+  bulk.reinit(owned, owned, dsp, mpi_communicator);
+
+  const dealii::FEValuesExtractors::Vector displacement(0);
+  const double                             lambda = elastic.lambda(), mu = elastic.mu();
+  const auto                               stress = [&](const dealii::Tensor<2, dim> &gradient) {
+    const dealii::Tensor<2, dim> strain = 0.5 * (gradient + dealii::transpose(gradient));
+    return lambda * dealii::trace(strain) * dealii::unit_symmetric_tensor<dim>() + 2. * mu * strain;
+  };
+
+  const unsigned int                           n_q = parameters.degree + 1;
+  dealii::FEValues<dim>                        fe_values(mapping_q,
+                                  fe,
+                                  dealii::QGauss<dim>(n_q),
+                                  dealii::update_gradients | dealii::update_JxW_values);
+  const unsigned int                           n_cell_dofs = fe.n_dofs_per_cell();
+  dealii::FullMatrix<double>                   cell_matrix(n_cell_dofs, n_cell_dofs);
+  std::vector<dealii::types::global_dof_index> cell_dofs(n_cell_dofs);
+  std::vector<dealii::SymmetricTensor<2, dim>> strains(n_cell_dofs);
+  std::vector<double>                          divergences(n_cell_dofs);
+
+  for (const auto &cell : dofs.active_cell_iterators())
+    if (cell->is_locally_owned())
+      {
+        fe_values.reinit(cell);
+        cell_matrix = 0.;
+        for (const unsigned int q : fe_values.quadrature_point_indices())
+          {
+            for (unsigned int i = 0; i < n_cell_dofs; ++i)
+              {
+                strains[i]     = fe_values[displacement].symmetric_gradient(i, q);
+                divergences[i] = fe_values[displacement].divergence(i, q);
+              }
+            const double JxW = fe_values.JxW(q);
+            for (unsigned int i = 0; i < n_cell_dofs; ++i)
+              for (unsigned int j = 0; j < n_cell_dofs; ++j)
+                cell_matrix(i, j) +=
                     (lambda * divergences[i] * divergences[j] + 2. * mu * strains[i] * strains[j]) *
                     JxW;
-            }
-          cell->get_dof_indices(cell_dofs);
-          bulk.add(cell_dofs, cell_matrix);
-        }
-
-    // Bonded faces: symmetric interior penalty.
-    dealii::FEInterfaceValues<dim> fiv(mapping_q,
-                                       fe,
-                                       dealii::QGauss<dim - 1>(n_q),
-                                       dealii::update_values | dealii::update_gradients |
-                                         dealii::update_JxW_values | dealii::update_normal_vectors);
-    const double                p = parameters.degree;
-    dealii::FullMatrix<double>  face_matrix;
-    std::vector<dealii::Tensor<1, dim>> jumps, tractions;
-    for (const FaceReference<dim> &face : bonded_faces)
-      {
-        fiv.reinit(face.cell,
-                   face.face_no,
-                   dealii::numbers::invalid_unsigned_int,
-                   face.neighbor,
-                   face.neighbor_face_no,
-                   dealii::numbers::invalid_unsigned_int);
-        const unsigned int n = fiv.n_current_interface_dofs();
-        face_matrix.reinit(n, n);
-        jumps.resize(n);
-        tractions.resize(n);
-        const double face_measure = face.cell->face(face.face_no)->measure();
-        const double h = std::min(face.cell->measure(), face.neighbor->measure()) / face_measure;
-        const double gamma = parameters.penalty * elastic.p_wave_modulus() * p * (p + 1.) / h;
-        for (const unsigned int q : fiv.quadrature_point_indices())
-          {
-            const dealii::Tensor<1, dim> &normal = fiv.normal(q);
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                jumps[i]     = fiv[displacement].jump_in_values(i, q);
-                tractions[i] = stress(fiv[displacement].average_of_gradients(i, q)) * normal;
-              }
-            const double JxW = fiv.JxW(q);
-            for (unsigned int i = 0; i < n; ++i)
-              for (unsigned int j = 0; j < n; ++j)
-                face_matrix(i, j) += (-tractions[j] * jumps[i] - tractions[i] * jumps[j] +
-                                      gamma * jumps[i] * jumps[j]) *
-                                     JxW;
           }
-        bulk.add(fiv.get_interface_dof_indices(), face_matrix);
-      }
-    bulk.compress(dealii::VectorOperation::add);
-  }
-
-
-  template <int dim>
-  void
-  DGModel<dim>::locate_constrained_dofs()
-  {
-    // A load factor is a displacement load unless it scales tractions; conditions that
-    // hold dofs at zero do not depend on their load factor at all.
-    displacement_load.assign(model.n_loads, true);
-    for (const auto &condition : model.tractions)
-      displacement_load[condition.load] = false;
-    for (const auto &condition : model.dirichlet)
-      {
-        AssertThrow(condition.load < model.n_loads,
-                    dealii::ExcMessage("internal: Dirichlet condition on an undeclared load"));
-        AssertThrow(condition.displacement.norm() == 0. || displacement_load[condition.load],
-                    dealii::ExcMessage("internal: a load factor scales both a traction and a "
-                                       "prescribed displacement"));
-      }
-
-    const std::vector<dealii::Point<dim>> &unit_points = fe.get_unit_support_points();
-    const auto on_unit_face = [](const dealii::Point<dim> &point, const unsigned int face) {
-      return std::abs(point[face / 2] - double(face % 2)) < 1e-12;
-    };
-
-    std::map<dealii::types::global_dof_index, ConstrainedDof> found;
-    const auto constrain = [&](const dealii::types::global_dof_index index,
-                               const unsigned int                    load,
-                               const double                          value) {
-      // A dof held at zero is held whatever the load factor: conditions agree if both
-      // hold it, or both move it with the same load and value.
-      const auto existing = found.find(index);
-      if (existing != found.end())
-        {
-          const ConstrainedDof &other = existing->second;
-          AssertThrow((other.value == 0. && value == 0.) ||
-                        (other.load == load && other.value == value),
-                      dealii::ExcMessage("two Dirichlet conditions prescribe different values at "
-                                         "one point (check the boundary parts of the scene)"));
-          return;
-        }
-      found[index] = {index, load, value};
-    };
-
-    std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
-    for (const auto &cell : dofs.active_cell_iterators())
-      {
-        if (!cell->is_locally_owned())
-          continue;
         cell->get_dof_indices(cell_dofs);
-        for (const DirichletCondition<dim> &condition : model.dirichlet)
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        bulk.add(cell_dofs, cell_matrix);
+      }
+
+  // Bonded faces: symmetric interior penalty.
+  dealii::FEInterfaceValues<dim>      fiv(mapping_q,
+                                     fe,
+                                     dealii::QGauss<dim - 1>(n_q),
+                                     dealii::update_values | dealii::update_gradients |
+                                         dealii::update_JxW_values | dealii::update_normal_vectors);
+  const double                        p = parameters.degree;
+  dealii::FullMatrix<double>          face_matrix;
+  std::vector<dealii::Tensor<1, dim>> jumps, tractions;
+  for (const FaceReference<dim> &face : bonded_faces)
+    {
+      fiv.reinit(face.cell,
+                 face.face_no,
+                 dealii::numbers::invalid_unsigned_int,
+                 face.neighbor,
+                 face.neighbor_face_no,
+                 dealii::numbers::invalid_unsigned_int);
+      const unsigned int n = fiv.n_current_interface_dofs();
+      face_matrix.reinit(n, n);
+      jumps.resize(n);
+      tractions.resize(n);
+      const double face_measure = face.cell->face(face.face_no)->measure();
+      const double h     = std::min(face.cell->measure(), face.neighbor->measure()) / face_measure;
+      const double gamma = parameters.penalty * elastic.p_wave_modulus() * p * (p + 1.) / h;
+      for (const unsigned int q : fiv.quadrature_point_indices())
+        {
+          const dealii::Tensor<1, dim> &normal = fiv.normal(q);
+          for (unsigned int i = 0; i < n; ++i)
             {
-              const unsigned int component = fe.system_to_component_index(i).first;
-              if (!condition.components[component])
-                continue;
-              bool applies = false;
-              if (condition.points.empty())
-                {
-                  for (const unsigned int f : cell->face_indices())
-                    applies |= cell->at_boundary(f) &&
-                               cell->face(f)->boundary_id() == condition.boundary_id &&
-                               on_unit_face(unit_points[i], f);
-                }
-              else
-                for (const unsigned int v : cell->vertex_indices())
-                  if (unit_points[i].distance(dealii::GeometryInfo<dim>::unit_cell_vertex(v)) <
-                      1e-12)
-                    for (const dealii::Point<dim> &point : condition.points)
-                      applies |= cell->vertex(v).distance(point) < 1e-9 * cell->diameter();
-              if (applies)
-                constrain(cell_dofs[i], condition.load, condition.displacement[component]);
+              jumps[i]     = fiv[displacement].jump_in_values(i, q);
+              tractions[i] = stress(fiv[displacement].average_of_gradients(i, q)) * normal;
             }
-      }
+          const double JxW = fiv.JxW(q);
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              face_matrix(i, j) += (-tractions[j] * jumps[i] - tractions[i] * jumps[j] +
+                                    gamma * jumps[i] * jumps[j]) *
+                                   JxW;
+        }
+      bulk.add(fiv.get_interface_dof_indices(), face_matrix);
+    }
+  bulk.compress(dealii::VectorOperation::add);
+}
 
-    constrained.clear();
-    for (const auto &entry : found)
-      constrained.push_back(entry.second);
+template <int dim>
+void
+DGModel<dim>::locate_constrained_dofs()
+{
+  // A load factor is a displacement load unless it scales tractions; conditions that
+  // hold dofs at zero do not depend on their load factor at all.
+  displacement_load.assign(model.n_loads, true);
+  for (const auto &condition : model.tractions)
+    displacement_load[condition.load] = false;
+  for (const auto &condition : model.dirichlet)
+    {
+      AssertThrow(condition.load < model.n_loads,
+                  dealii::ExcMessage("internal: Dirichlet condition on an undeclared load"));
+      AssertThrow(condition.displacement.norm() == 0. || displacement_load[condition.load],
+                  dealii::ExcMessage("internal: a load factor scales both a traction and a "
+                                     "prescribed displacement"));
+    }
 
-    lifts.resize(model.n_loads);
-    for (unsigned int load = 0; load < model.n_loads; ++load)
+  const std::vector<dealii::Point<dim>> &unit_points = fe.get_unit_support_points();
+  const auto on_unit_face = [](const dealii::Point<dim> &point, const unsigned int face) {
+    return std::abs(point[face / 2] - double(face % 2)) < 1e-12;
+  };
+
+  std::map<dealii::types::global_dof_index, ConstrainedDof> found;
+  const auto constrain = [&](const dealii::types::global_dof_index index,
+                             const unsigned int                    load,
+                             const double                          value) {
+    // A dof held at zero is held whatever the load factor: conditions agree if both
+    // hold it, or both move it with the same load and value.
+    const auto existing = found.find(index);
+    if (existing != found.end())
       {
-        lifts[load].reinit(owned, mpi_communicator);
-        for (const ConstrainedDof &dof : constrained)
-          if (dof.load == load)
-            lifts[load][dof.index] = dof.value;
-        lifts[load].compress(dealii::VectorOperation::insert);
+        const ConstrainedDof &other = existing->second;
+        AssertThrow((other.value == 0. && value == 0.) ||
+                        (other.load == load && other.value == value),
+                    dealii::ExcMessage("two Dirichlet conditions prescribe different values at "
+                                       "one point (check the boundary parts of the scene)"));
+        return;
       }
-  }
+    found[index] = {index, load, value};
+  };
 
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  for (const auto &cell : dofs.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      cell->get_dof_indices(cell_dofs);
+      for (const DirichletCondition<dim> &condition : model.dirichlet)
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+          {
+            const unsigned int component = fe.system_to_component_index(i).first;
+            if (!condition.components[component])
+              continue;
+            bool applies = false;
+            if (condition.points.empty())
+              {
+                for (const unsigned int f : cell->face_indices())
+                  applies |= cell->at_boundary(f) &&
+                             cell->face(f)->boundary_id() == condition.boundary_id &&
+                             on_unit_face(unit_points[i], f);
+              }
+            else
+              for (const unsigned int v : cell->vertex_indices())
+                if (unit_points[i].distance(dealii::GeometryInfo<dim>::unit_cell_vertex(v)) < 1e-12)
+                  for (const dealii::Point<dim> &point : condition.points)
+                    applies |= cell->vertex(v).distance(point) < 1e-9 * cell->diameter();
+            if (applies)
+              constrain(cell_dofs[i], condition.load, condition.displacement[component]);
+          }
+    }
 
-  template <int dim>
-  void
-  DGModel<dim>::assemble_traction_loads()
-  {
-    tractions.resize(model.n_loads);
-    for (auto &vector : tractions)
-      vector.reinit(owned, mpi_communicator);
-    loaded_areas.assign(model.n_loads, 0.);
-    if (model.tractions.empty())
-      return;
+  constrained.clear();
+  for (const auto &entry : found)
+    constrained.push_back(entry.second);
 
-    const dealii::FEValuesExtractors::Vector displacement(0);
-    dealii::FEFaceValues<dim>                fe_face(mapping_q,
-                                      fe,
-                                      dealii::QGauss<dim - 1>(parameters.degree + 1),
-                                      dealii::update_values | dealii::update_JxW_values);
-    dealii::Vector<double>                       local(fe.n_dofs_per_cell());
-    std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const unsigned int f : cell->face_indices())
-          if (cell->at_boundary(f))
-            for (const TractionCondition<dim> &condition : model.tractions)
-              if (cell->face(f)->boundary_id() == condition.boundary_id)
-                {
-                  fe_face.reinit(cell, f);
-                  local = 0.;
-                  for (const unsigned int q : fe_face.quadrature_point_indices())
-                    loaded_areas[condition.load] += condition.traction.norm() * fe_face.JxW(q);
-                  for (const unsigned int q : fe_face.quadrature_point_indices())
-                    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-                      local[i] += condition.traction * fe_face[displacement].value(i, q) *
-                                  fe_face.JxW(q);
-                  cell->get_dof_indices(cell_dofs);
-                  tractions[condition.load].add(cell_dofs, local);
-                }
-    for (auto &vector : tractions)
-      vector.compress(dealii::VectorOperation::add);
-    for (double &area : loaded_areas)
-      area = dealii::Utilities::MPI::sum(area, mpi_communicator);
-  }
+  lifts.resize(model.n_loads);
+  for (unsigned int load = 0; load < model.n_loads; ++load)
+    {
+      lifts[load].reinit(owned, mpi_communicator);
+      for (const ConstrainedDof &dof : constrained)
+        if (dof.load == load)
+          lifts[load][dof.index] = dof.value;
+      lifts[load].compress(dealii::VectorOperation::insert);
+    }
+}
 
+template <int dim>
+void
+DGModel<dim>::assemble_traction_loads()
+{
+  tractions.resize(model.n_loads);
+  for (auto &vector : tractions)
+    vector.reinit(owned, mpi_communicator);
+  loaded_areas.assign(model.n_loads, 0.);
+  if (model.tractions.empty())
+    return;
 
-  template <int dim>
-  MPI_Comm
-  DGModel<dim>::communicator() const
-  {
-    return mpi_communicator;
-  }
+  const dealii::FEValuesExtractors::Vector     displacement(0);
+  dealii::FEFaceValues<dim>                    fe_face(mapping_q,
+                                    fe,
+                                    dealii::QGauss<dim - 1>(parameters.degree + 1),
+                                    dealii::update_values | dealii::update_JxW_values);
+  dealii::Vector<double>                       local(fe.n_dofs_per_cell());
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  for (const auto &cell : dofs.active_cell_iterators())
+    if (cell->is_locally_owned())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->at_boundary(f))
+          for (const TractionCondition<dim> &condition : model.tractions)
+            if (cell->face(f)->boundary_id() == condition.boundary_id)
+              {
+                fe_face.reinit(cell, f);
+                local = 0.;
+                for (const unsigned int q : fe_face.quadrature_point_indices())
+                  loaded_areas[condition.load] += condition.traction.norm() * fe_face.JxW(q);
+                for (const unsigned int q : fe_face.quadrature_point_indices())
+                  for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                    local[i] +=
+                        condition.traction * fe_face[displacement].value(i, q) * fe_face.JxW(q);
+                cell->get_dof_indices(cell_dofs);
+                tractions[condition.load].add(cell_dofs, local);
+              }
+  for (auto &vector : tractions)
+    vector.compress(dealii::VectorOperation::add);
+  for (double &area : loaded_areas)
+    area = dealii::Utilities::MPI::sum(area, mpi_communicator);
+}
 
-  template <int dim>
-  const dealii::DoFHandler<dim> &
-  DGModel<dim>::dof_handler() const
-  {
-    return dofs;
-  }
+template <int dim>
+MPI_Comm
+DGModel<dim>::communicator() const
+{
+  return mpi_communicator;
+}
 
-  template <int dim>
-  const dealii::FESystem<dim> &
-  DGModel<dim>::finite_element() const
-  {
-    return fe;
-  }
+template <int dim>
+const dealii::DoFHandler<dim> &
+DGModel<dim>::dof_handler() const
+{
+  return dofs;
+}
 
-  template <int dim>
-  const dealii::Mapping<dim> &
-  DGModel<dim>::mapping() const
-  {
-    return mapping_q;
-  }
+template <int dim>
+const dealii::FESystem<dim> &
+DGModel<dim>::finite_element() const
+{
+  return fe;
+}
 
-  template <int dim>
-  const dealii::IndexSet &
-  DGModel<dim>::locally_owned_dofs() const
-  {
-    return owned;
-  }
+template <int dim>
+const dealii::Mapping<dim> &
+DGModel<dim>::mapping() const
+{
+  return mapping_q;
+}
 
-  template <int dim>
-  const dealii::IndexSet &
-  DGModel<dim>::locally_relevant_dofs() const
-  {
-    return relevant;
-  }
+template <int dim>
+const dealii::IndexSet &
+DGModel<dim>::locally_owned_dofs() const
+{
+  return owned;
+}
 
-  template <int dim>
-  const ElasticMaterial &
-  DGModel<dim>::material() const
-  {
-    return elastic;
-  }
+template <int dim>
+const dealii::IndexSet &
+DGModel<dim>::locally_relevant_dofs() const
+{
+  return relevant;
+}
 
-  template <int dim>
-  const CohesiveLaws::CohesiveLaw<dim> &
-  DGModel<dim>::cohesive_law() const
-  {
-    return *law;
-  }
+template <int dim>
+const ElasticMaterial &
+DGModel<dim>::material() const
+{
+  return elastic;
+}
 
-  template <int dim>
-  const ModelDescription<dim> &
-  DGModel<dim>::description() const
-  {
-    return model;
-  }
+template <int dim>
+const CohesiveLaws::CohesiveLaw<dim> &
+DGModel<dim>::cohesive_law() const
+{
+  return *law;
+}
 
-  template <int dim>
-  const typename DGModel<dim>::MatrixType &
-  DGModel<dim>::bulk_matrix() const
-  {
-    return bulk;
-  }
+template <int dim>
+const ModelDescription<dim> &
+DGModel<dim>::description() const
+{
+  return model;
+}
 
-  template <int dim>
-  const std::vector<ConstrainedDof> &
-  DGModel<dim>::constrained_dofs() const
-  {
-    return constrained;
-  }
+template <int dim>
+const typename DGModel<dim>::MatrixType &
+DGModel<dim>::bulk_matrix() const
+{
+  return bulk;
+}
 
-  template <int dim>
-  const typename DGModel<dim>::VectorType &
-  DGModel<dim>::lift(const unsigned int load) const
-  {
-    return lifts[load];
-  }
+template <int dim>
+const std::vector<ConstrainedDof> &
+DGModel<dim>::constrained_dofs() const
+{
+  return constrained;
+}
 
-  template <int dim>
-  const typename DGModel<dim>::VectorType &
-  DGModel<dim>::traction_load(const unsigned int load) const
-  {
-    return tractions[load];
-  }
+template <int dim>
+const typename DGModel<dim>::VectorType &
+DGModel<dim>::lift(const unsigned int load) const
+{
+  return lifts[load];
+}
 
-  template <int dim>
-  double
-  DGModel<dim>::traction_area(const unsigned int load) const
-  {
-    return displacement_load[load] || loaded_areas[load] == 0. ? 1. : loaded_areas[load];
-  }
+template <int dim>
+const typename DGModel<dim>::VectorType &
+DGModel<dim>::traction_load(const unsigned int load) const
+{
+  return tractions[load];
+}
 
-  template <int dim>
-  bool
-  DGModel<dim>::is_displacement_load(const unsigned int load) const
-  {
-    return displacement_load[load];
-  }
+template <int dim>
+double
+DGModel<dim>::traction_area(const unsigned int load) const
+{
+  return displacement_load[load] || loaded_areas[load] == 0. ? 1. : loaded_areas[load];
+}
 
-  template <int dim>
-  CohesiveInterface<dim> &
-  DGModel<dim>::interface()
-  {
-    return cohesive;
-  }
+template <int dim>
+bool
+DGModel<dim>::is_displacement_load(const unsigned int load) const
+{
+  return displacement_load[load];
+}
 
-  template <int dim>
-  const CohesiveInterface<dim> &
-  DGModel<dim>::interface() const
-  {
-    return cohesive;
-  }
+template <int dim>
+CohesiveInterface<dim> &
+DGModel<dim>::interface()
+{
+  return cohesive;
+}
 
-  template <int dim>
-  unsigned int
-  DGModel<dim>::n_bonded_faces() const
-  {
-    return dealii::Utilities::MPI::sum(static_cast<unsigned int>(bonded_faces.size()),
-                                       mpi_communicator);
-  }
+template <int dim>
+const CohesiveInterface<dim> &
+DGModel<dim>::interface() const
+{
+  return cohesive;
+}
 
-  template <int dim>
-  void
-  DGModel<dim>::initialize_vector(VectorType &vector, const bool ghosted) const
-  {
-    if (ghosted)
-      vector.reinit(owned, relevant, mpi_communicator);
-    else
-      vector.reinit(owned, mpi_communicator);
-  }
+template <int dim>
+unsigned int
+DGModel<dim>::n_bonded_faces() const
+{
+  return dealii::Utilities::MPI::sum(static_cast<unsigned int>(bonded_faces.size()),
+                                     mpi_communicator);
+}
 
-  template class DGModel<2>;
-  template class DGModel<3>;
+template <int dim>
+void
+DGModel<dim>::initialize_vector(VectorType &vector, const bool ghosted) const
+{
+  if (ghosted)
+    vector.reinit(owned, relevant, mpi_communicator);
+  else
+    vector.reinit(owned, mpi_communicator);
+}
+
+template class DGModel<2>;
+template class DGModel<3>;
 } // namespace ljcz

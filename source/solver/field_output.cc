@@ -10,234 +10,230 @@
 
 namespace ljcz
 {
-  namespace
+namespace
+{
+/// Stress components and von Mises from the displacement gradient.
+template <int dim> class StressPostprocessor : public dealii::DataPostprocessor<dim>
+{
+public:
+  explicit StressPostprocessor(const ElasticMaterial &material) : material(material)
   {
-    /// Stress components and von Mises from the displacement gradient.
-    template <int dim>
-    class StressPostprocessor : public dealii::DataPostprocessor<dim>
-    {
-    public:
-      explicit StressPostprocessor(const ElasticMaterial &material)
-        : material(material)
-      {}
-
-      void
-      evaluate_vector_field(const dealii::DataPostprocessorInputs::Vector<dim> &input,
-                            std::vector<dealii::Vector<double>> &computed) const override
-      {
-        for (unsigned int q = 0; q < input.solution_gradients.size(); ++q)
-          {
-            dealii::SymmetricTensor<2, dim> strain;
-            for (unsigned int i = 0; i < dim; ++i)
-              for (unsigned int j = i; j < dim; ++j)
-                strain[i][j] =
-                  0.5 * (input.solution_gradients[q][i][j] + input.solution_gradients[q][j][i]);
-            const dealii::SymmetricTensor<2, dim> stress = material.stress(strain);
-            unsigned int                          c      = 0;
-            for (unsigned int i = 0; i < dim; ++i)
-              for (unsigned int j = 0; j < dim; ++j)
-                computed[q][c++] = stress[i][j];
-            computed[q][c] = material.von_mises(strain);
-          }
-      }
-
-      std::vector<std::string>
-      get_names() const override
-      {
-        std::vector<std::string> names(dim * dim, "stress");
-        names.push_back("von_mises");
-        return names;
-      }
-
-      std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation>
-      get_data_component_interpretation() const override
-      {
-        std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> kinds(
-          dim * dim, dealii::DataComponentInterpretation::component_is_part_of_tensor);
-        kinds.push_back(dealii::DataComponentInterpretation::component_is_scalar);
-        return kinds;
-      }
-
-      dealii::UpdateFlags
-      get_needed_update_flags() const override
-      {
-        return dealii::update_gradients;
-      }
-
-    private:
-      const ElasticMaterial &material;
-    };
-
-    std::string
-    numbered(const std::string &name, const unsigned int index)
-    {
-      return name + "-" + dealii::Utilities::int_to_string(index, 4);
-    }
-  } // namespace
-
-
-  template <int dim>
-  FieldOutput<dim>::FieldOutput(const DGModel<dim> &model, const std::string &directory)
-    : dg(model)
-    , directory(directory)
-  {}
-
-
-  template <int dim>
-  void
-  FieldOutput<dim>::write(const unsigned int                           index,
-                          const double                                 time,
-                          const dealii::TrilinosWrappers::MPI::Vector &displacement)
-  {
-    write_solution(index, displacement);
-    write_interface(index);
-    if (dealii::Utilities::MPI::this_mpi_process(dg.communicator()) != 0)
-      return;
-    solution_records.emplace_back(time, numbered("solution", index) + ".pvtu");
-    interface_records.emplace_back(time, numbered("interface", index) + ".pvtu");
-    std::ofstream solution_pvd(directory + "/solution.pvd");
-    dealii::DataOutBase::write_pvd_record(solution_pvd, solution_records);
-    std::ofstream interface_pvd(directory + "/interface.pvd");
-    dealii::DataOutBase::write_pvd_record(interface_pvd, interface_records);
   }
 
-
-  template <int dim>
   void
-  FieldOutput<dim>::write_solution(const unsigned int                           index,
-                                   const dealii::TrilinosWrappers::MPI::Vector &displacement)
+  evaluate_vector_field(const dealii::DataPostprocessorInputs::Vector<dim> &input,
+                        std::vector<dealii::Vector<double>>                &computed) const override
   {
-    // Cell damage: the largest damage of the cohesive points on the cell's faces.
-    const CohesiveInterface<dim> &interface = dg.interface();
-    dealii::Vector<float> damage(dg.dof_handler().get_triangulation().n_active_cells());
-    for (unsigned int face = 0; face < interface.n_faces(); ++face)
-      for (unsigned int q = 0; q < interface.points_per_face(); ++q)
-        for (const unsigned int cell : interface.cells_of_face(face))
-          damage[cell] = std::max<float>(
+    for (unsigned int q = 0; q < input.solution_gradients.size(); ++q)
+      {
+        dealii::SymmetricTensor<2, dim> strain;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = i; j < dim; ++j)
+            strain[i][j] =
+                0.5 * (input.solution_gradients[q][i][j] + input.solution_gradients[q][j][i]);
+        const dealii::SymmetricTensor<2, dim> stress = material.stress(strain);
+        unsigned int                          c      = 0;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            computed[q][c++] = stress[i][j];
+        computed[q][c] = material.von_mises(strain);
+      }
+  }
+
+  std::vector<std::string>
+  get_names() const override
+  {
+    std::vector<std::string> names(dim * dim, "stress");
+    names.push_back("von_mises");
+    return names;
+  }
+
+  std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation>
+  get_data_component_interpretation() const override
+  {
+    std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> kinds(
+        dim * dim, dealii::DataComponentInterpretation::component_is_part_of_tensor);
+    kinds.push_back(dealii::DataComponentInterpretation::component_is_scalar);
+    return kinds;
+  }
+
+  dealii::UpdateFlags
+  get_needed_update_flags() const override
+  {
+    return dealii::update_gradients;
+  }
+
+private:
+  const ElasticMaterial &material;
+};
+
+std::string
+numbered(const std::string &name, const unsigned int index)
+{
+  return name + "-" + dealii::Utilities::int_to_string(index, 4);
+}
+} // namespace
+
+template <int dim>
+FieldOutput<dim>::FieldOutput(const DGModel<dim> &model, const std::string &directory)
+    : dg(model), directory(directory)
+{
+}
+
+template <int dim>
+void
+FieldOutput<dim>::write(const unsigned int                           index,
+                        const double                                 time,
+                        const dealii::TrilinosWrappers::MPI::Vector &displacement)
+{
+  write_solution(index, displacement);
+  write_interface(index);
+  if (dealii::Utilities::MPI::this_mpi_process(dg.communicator()) != 0)
+    return;
+  solution_records.emplace_back(time, numbered("solution", index) + ".pvtu");
+  interface_records.emplace_back(time, numbered("interface", index) + ".pvtu");
+  std::ofstream solution_pvd(directory + "/solution.pvd");
+  dealii::DataOutBase::write_pvd_record(solution_pvd, solution_records);
+  std::ofstream interface_pvd(directory + "/interface.pvd");
+  dealii::DataOutBase::write_pvd_record(interface_pvd, interface_records);
+}
+
+template <int dim>
+void
+FieldOutput<dim>::write_solution(const unsigned int                           index,
+                                 const dealii::TrilinosWrappers::MPI::Vector &displacement)
+{
+  // Cell damage: the largest damage of the cohesive points on the cell's faces.
+  const CohesiveInterface<dim> &interface = dg.interface();
+  dealii::Vector<float>         damage(dg.dof_handler().get_triangulation().n_active_cells());
+  for (unsigned int face = 0; face < interface.n_faces(); ++face)
+    for (unsigned int q = 0; q < interface.points_per_face(); ++q)
+      for (const unsigned int cell : interface.cells_of_face(face))
+        damage[cell] = std::max<float>(
             damage[cell], interface.point_damage()[face * interface.points_per_face() + q]);
 
-    dealii::DataOut<dim> data_out;
-    data_out.attach_dof_handler(dg.dof_handler());
-    const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> vector(
+  dealii::DataOut<dim> data_out;
+  data_out.attach_dof_handler(dg.dof_handler());
+  const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> vector(
       dim, dealii::DataComponentInterpretation::component_is_part_of_vector);
-    data_out.add_data_vector(displacement,
-                             std::vector<std::string>(dim, "displacement"),
-                             dealii::DataOut<dim>::type_dof_data,
-                             vector);
-    const StressPostprocessor<dim> stress(dg.material());
-    data_out.add_data_vector(displacement, stress);
-    data_out.add_data_vector(damage, "damage", dealii::DataOut<dim>::type_cell_data);
-    data_out.build_patches(dg.mapping(), dg.finite_element().degree);
-    // outputs.md names the records solution-NNNN.pvtu (deal.II's own helper would
-    // write solution_NNNN): one piece per rank and the record on rank 0.
-    const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(dg.communicator());
-    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(dg.communicator());
-    const std::string  name    = numbered("solution", index);
-    const auto piece = [&](const unsigned int r) {
-      return name + "." + dealii::Utilities::int_to_string(r, 4) + ".vtu";
-    };
-    std::ofstream vtu(directory + "/" + piece(rank));
-    data_out.write_vtu(vtu);
-    if (rank == 0)
+  data_out.add_data_vector(displacement,
+                           std::vector<std::string>(dim, "displacement"),
+                           dealii::DataOut<dim>::type_dof_data,
+                           vector);
+  const StressPostprocessor<dim> stress(dg.material());
+  data_out.add_data_vector(displacement, stress);
+  data_out.add_data_vector(damage, "damage", dealii::DataOut<dim>::type_cell_data);
+  data_out.build_patches(dg.mapping(), dg.finite_element().degree);
+  // outputs.md names the records solution-NNNN.pvtu (deal.II's own helper would
+  // write solution_NNNN): one piece per rank and the record on rank 0.
+  const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(dg.communicator());
+  const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(dg.communicator());
+  const std::string  name    = numbered("solution", index);
+  const auto         piece   = [&](const unsigned int r) {
+    return name + "." + dealii::Utilities::int_to_string(r, 4) + ".vtu";
+  };
+  std::ofstream vtu(directory + "/" + piece(rank));
+  data_out.write_vtu(vtu);
+  if (rank == 0)
+    {
+      std::vector<std::string> pieces;
+      for (unsigned int r = 0; r < n_ranks; ++r)
+        pieces.push_back(piece(r));
+      std::ofstream record(directory + "/" + name + ".pvtu");
+      data_out.write_pvtu_record(record, pieces);
+    }
+}
+
+template <int dim>
+void
+FieldOutput<dim>::write_interface(const unsigned int index)
+{
+  const CohesiveInterface<dim> &interface = dg.interface();
+  const unsigned int            rank = dealii::Utilities::MPI::this_mpi_process(dg.communicator());
+  const unsigned int n_ranks         = dealii::Utilities::MPI::n_mpi_processes(dg.communicator());
+  const unsigned int n_faces         = interface.n_faces();
+  const unsigned int n_q             = interface.points_per_face();
+  const unsigned int n_vertices      = dim == 2 ? 2 : 4;
+
+  const char *names[] = {
+      "opening", "slip", "normal_traction", "shear_traction", "damage", "broken"};
+  std::vector<std::vector<double>> fields(6, std::vector<double>(n_faces, 0.));
+  for (unsigned int face = 0; face < n_faces; ++face)
+    for (unsigned int q = 0; q < n_q; ++q)
       {
-        std::vector<std::string> pieces;
-        for (unsigned int r = 0; r < n_ranks; ++r)
-          pieces.push_back(piece(r));
-        std::ofstream record(directory + "/" + name + ".pvtu");
-        data_out.write_pvtu_record(record, pieces);
+        const unsigned int            p        = face * n_q + q;
+        const dealii::Tensor<1, dim> &jump     = interface.point_jumps()[p];
+        const dealii::Tensor<1, dim> &traction = interface.point_tractions()[p];
+        double                        slip = 0., shear = 0.;
+        for (unsigned int d = 1; d < dim; ++d)
+          {
+            slip += jump[d] * jump[d];
+            shear += traction[d] * traction[d];
+          }
+        // Signed in 2D (one slip component), magnitudes in 3D.
+        slip                  = dim == 2 ? jump[1] : std::sqrt(slip);
+        shear                 = dim == 2 ? traction[1] : std::sqrt(shear);
+        const double values[] = {jump[0],
+                                 slip,
+                                 traction[0],
+                                 shear,
+                                 interface.point_damage()[p],
+                                 interface.trial_histories()[p].broken ? 1. : 0.};
+        for (unsigned int f = 0; f < 6; ++f)
+          fields[f][face] += values[f] / n_q;
       }
-  }
 
-
-  template <int dim>
-  void
-  FieldOutput<dim>::write_interface(const unsigned int index)
-  {
-    const CohesiveInterface<dim> &interface = dg.interface();
-    const unsigned int            rank = dealii::Utilities::MPI::this_mpi_process(dg.communicator());
-    const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(dg.communicator());
-    const unsigned int n_faces = interface.n_faces();
-    const unsigned int n_q     = interface.points_per_face();
-    const unsigned int n_vertices = dim == 2 ? 2 : 4;
-
-    const char *names[] = {"opening", "slip", "normal_traction", "shear_traction", "damage", "broken"};
-    std::vector<std::vector<double>> fields(6, std::vector<double>(n_faces, 0.));
-    for (unsigned int face = 0; face < n_faces; ++face)
-      for (unsigned int q = 0; q < n_q; ++q)
-        {
-          const unsigned int            p = face * n_q + q;
-          const dealii::Tensor<1, dim> &jump     = interface.point_jumps()[p];
-          const dealii::Tensor<1, dim> &traction = interface.point_tractions()[p];
-          double slip = 0., shear = 0.;
-          for (unsigned int d = 1; d < dim; ++d)
-            {
-              slip += jump[d] * jump[d];
-              shear += traction[d] * traction[d];
-            }
-          // Signed in 2D (one slip component), magnitudes in 3D.
-          slip  = dim == 2 ? jump[1] : std::sqrt(slip);
-          shear = dim == 2 ? traction[1] : std::sqrt(shear);
-          const double values[] = {jump[0],
-                                   slip,
-                                   traction[0],
-                                   shear,
-                                   interface.point_damage()[p],
-                                   interface.trial_histories()[p].broken ? 1. : 0.};
-          for (unsigned int f = 0; f < 6; ++f)
-            fields[f][face] += values[f] / n_q;
-        }
-
-    const std::string piece = numbered("interface", index) + "." +
-                              dealii::Utilities::int_to_string(rank, 4) + ".vtu";
-    std::ofstream out(directory + "/" + piece);
-    out << std::setprecision(10);
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
-        << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n_faces * n_vertices
-        << "\" NumberOfCells=\"" << n_faces << "\">\n<Points>\n"
-        << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    // deal.II orders face vertices lexicographically; VTK quads go round.
-    const unsigned int order[] = {0, 1, 3, 2};
-    for (unsigned int face = 0; face < n_faces; ++face)
-      for (unsigned int v = 0; v < n_vertices; ++v)
-        {
-          const dealii::Point<dim> &x = interface.face_vertices()[face][dim == 2 ? v : order[v]];
-          out << x[0] << ' ' << x[1] << ' ' << (dim == 3 ? x[2] : 0.) << '\n';
-        }
-    out << "</DataArray>\n</Points>\n<Cells>\n"
-        << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (unsigned int i = 0; i < n_faces * n_vertices; ++i)
-      out << i << '\n';
-    out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (unsigned int face = 1; face <= n_faces; ++face)
-      out << face * n_vertices << '\n';
-    out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (unsigned int face = 0; face < n_faces; ++face)
-      out << (dim == 2 ? 3 : 9) << '\n';
-    out << "</DataArray>\n</Cells>\n<CellData>\n";
-    for (unsigned int f = 0; f < 6; ++f)
+  const std::string piece =
+      numbered("interface", index) + "." + dealii::Utilities::int_to_string(rank, 4) + ".vtu";
+  std::ofstream out(directory + "/" + piece);
+  out << std::setprecision(10);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n_faces * n_vertices
+      << "\" NumberOfCells=\"" << n_faces << "\">\n<Points>\n"
+      << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  // deal.II orders face vertices lexicographically; VTK quads go round.
+  const unsigned int order[] = {0, 1, 3, 2};
+  for (unsigned int face = 0; face < n_faces; ++face)
+    for (unsigned int v = 0; v < n_vertices; ++v)
       {
-        out << "<DataArray type=\"Float64\" Name=\"" << names[f] << "\" format=\"ascii\">\n";
-        for (const double value : fields[f])
-          out << value << '\n';
-        out << "</DataArray>\n";
+        const dealii::Point<dim> &x = interface.face_vertices()[face][dim == 2 ? v : order[v]];
+        out << x[0] << ' ' << x[1] << ' ' << (dim == 3 ? x[2] : 0.) << '\n';
       }
-    out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  out << "</DataArray>\n</Points>\n<Cells>\n"
+      << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (unsigned int i = 0; i < n_faces * n_vertices; ++i)
+    out << i << '\n';
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (unsigned int face = 1; face <= n_faces; ++face)
+    out << face * n_vertices << '\n';
+  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (unsigned int face = 0; face < n_faces; ++face)
+    out << (dim == 2 ? 3 : 9) << '\n';
+  out << "</DataArray>\n</Cells>\n<CellData>\n";
+  for (unsigned int f = 0; f < 6; ++f)
+    {
+      out << "<DataArray type=\"Float64\" Name=\"" << names[f] << "\" format=\"ascii\">\n";
+      for (const double value : fields[f])
+        out << value << '\n';
+      out << "</DataArray>\n";
+    }
+  out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 
-    if (rank != 0)
-      return;
-    std::ofstream record(directory + "/" + numbered("interface", index) + ".pvtu");
-    record << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\">\n"
-           << "<PUnstructuredGrid GhostLevel=\"0\">\n<PPoints>\n"
-           << "<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n<PCellData>\n";
-    for (const char *name : names)
-      record << "<PDataArray type=\"Float64\" Name=\"" << name << "\"/>\n";
-    record << "</PCellData>\n";
-    for (unsigned int r = 0; r < n_ranks; ++r)
-      record << "<Piece Source=\"" << numbered("interface", index) << "."
-             << dealii::Utilities::int_to_string(r, 4) << ".vtu\"/>\n";
-    record << "</PUnstructuredGrid>\n</VTKFile>\n";
-  }
+  if (rank != 0)
+    return;
+  std::ofstream record(directory + "/" + numbered("interface", index) + ".pvtu");
+  record << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\">\n"
+         << "<PUnstructuredGrid GhostLevel=\"0\">\n<PPoints>\n"
+         << "<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n<PCellData>\n";
+  for (const char *name : names)
+    record << "<PDataArray type=\"Float64\" Name=\"" << name << "\"/>\n";
+  record << "</PCellData>\n";
+  for (unsigned int r = 0; r < n_ranks; ++r)
+    record << "<Piece Source=\"" << numbered("interface", index) << "."
+           << dealii::Utilities::int_to_string(r, 4) << ".vtu\"/>\n";
+  record << "</PUnstructuredGrid>\n</VTKFile>\n";
+}
 
-  template class FieldOutput<2>;
-  template class FieldOutput<3>;
+template class FieldOutput<2>;
+template class FieldOutput<3>;
 } // namespace ljcz

@@ -3,198 +3,199 @@
 
 namespace ljcz
 {
-  using namespace dealii;
+using namespace dealii;
 
-  void
-  NewtonParameters::declare_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Nonlinear solver");
-    prm.declare_entry("Maximum iterations",
-                      "12",
-                      Patterns::Integer(1),
-                      "Newton iterations per load step before the step is cut back [-]; range >= 1.");
-    prm.declare_entry("Residual tolerance",
-                      "1e-8",
-                      Patterns::Double(0.),
-                      "Convergence when |R| <= tolerance * (norm of the reactions and applied "
-                      "forces, floored at 1e-3 of the largest seen) [-]; range (0, 1).");
-    prm.declare_entry("Line search steps",
-                      "4",
-                      Patterns::Integer(0),
-                      "Halvings of a Newton update that does not reduce the residual [-]; range >= 0.");
-    prm.declare_entry("Verbose",
-                      "false",
-                      Patterns::Bool(),
-                      "Print the residual of every Newton iteration (shows the convergence rate).");
-    prm.leave_subsection();
-  }
+void
+NewtonParameters::declare_parameters(ParameterHandler &prm)
+{
+  prm.enter_subsection("Nonlinear solver");
+  prm.declare_entry("Maximum iterations",
+                    "12",
+                    Patterns::Integer(1),
+                    "Newton iterations per load step before the step is cut back [-]; range >= 1.");
+  prm.declare_entry("Residual tolerance",
+                    "1e-8",
+                    Patterns::Double(0.),
+                    "Convergence when |R| <= tolerance * (norm of the reactions and applied "
+                    "forces, floored at 1e-3 of the largest seen) [-]; range (0, 1).");
+  prm.declare_entry(
+      "Line search steps",
+      "4",
+      Patterns::Integer(0),
+      "Halvings of a Newton update that does not reduce the residual [-]; range >= 0.");
+  prm.declare_entry("Verbose",
+                    "false",
+                    Patterns::Bool(),
+                    "Print the residual of every Newton iteration (shows the convergence rate).");
+  prm.leave_subsection();
+}
 
-  void
-  NewtonParameters::parse_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Nonlinear solver");
-    max_iterations     = prm.get_integer("Maximum iterations");
-    residual_tolerance = prm.get_double("Residual tolerance");
-    line_search_steps  = prm.get_integer("Line search steps");
-    verbose            = prm.get_bool("Verbose");
-    prm.leave_subsection();
-    check_entry(residual_tolerance > 0. && residual_tolerance < 1.,
-                "Nonlinear solver/Residual tolerance",
-                residual_tolerance,
-                "a value in (0, 1)");
-  }
+void
+NewtonParameters::parse_parameters(ParameterHandler &prm)
+{
+  prm.enter_subsection("Nonlinear solver");
+  max_iterations     = prm.get_integer("Maximum iterations");
+  residual_tolerance = prm.get_double("Residual tolerance");
+  line_search_steps  = prm.get_integer("Line search steps");
+  verbose            = prm.get_bool("Verbose");
+  prm.leave_subsection();
+  check_entry(residual_tolerance > 0. && residual_tolerance < 1.,
+              "Nonlinear solver/Residual tolerance",
+              residual_tolerance,
+              "a value in (0, 1)");
+}
 
-  void
-  LinearSolverParameters::declare_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Linear solver");
-    prm.declare_entry("Strategy",
-                      "automatic",
-                      Patterns::Selection("automatic|sparse direct|condensed"),
-                      "How each Newton system is solved: 'sparse direct' factorises the whole "
-                      "tangent; 'condensed' factorises the linear bulk once and solves a small dense "
-                      "system on the cohesive-face dofs; 'automatic' condenses when those are few.");
-    prm.declare_entry("Direct solver",
-                      "Amesos_Mumps",
-                      Patterns::Selection("Amesos_Klu|Amesos_Mumps|Amesos_Lapack"),
-                      "Trilinos Amesos package of the sparse direct solve; MUMPS was measured 2 "
-                      "to 4 times faster than KLU on DG elasticity from 65k dofs on.");
-    prm.leave_subsection();
-  }
+void
+LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+{
+  prm.enter_subsection("Linear solver");
+  prm.declare_entry("Strategy",
+                    "automatic",
+                    Patterns::Selection("automatic|sparse direct|condensed"),
+                    "How each Newton system is solved: 'sparse direct' factorises the whole "
+                    "tangent; 'condensed' factorises the linear bulk once and solves a small dense "
+                    "system on the cohesive-face dofs; 'automatic' condenses when those are few.");
+  prm.declare_entry("Direct solver",
+                    "Amesos_Mumps",
+                    Patterns::Selection("Amesos_Klu|Amesos_Mumps|Amesos_Lapack"),
+                    "Trilinos Amesos package of the sparse direct solve; MUMPS was measured 2 "
+                    "to 4 times faster than KLU on DG elasticity from 65k dofs on.");
+  prm.leave_subsection();
+}
 
-  void
-  LinearSolverParameters::parse_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Linear solver");
-    strategy      = prm.get("Strategy");
-    direct_solver = prm.get("Direct solver");
-    prm.leave_subsection();
-  }
+void
+LinearSolverParameters::parse_parameters(ParameterHandler &prm)
+{
+  prm.enter_subsection("Linear solver");
+  strategy      = prm.get("Strategy");
+  direct_solver = prm.get("Direct solver");
+  prm.leave_subsection();
+}
 
-  void
-  PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
-                                              const std::string &initial_increment,
-                                              const std::string &maximum_increment)
-  {
-    prm.enter_subsection("Path following");
-    prm.declare_entry("Control",
-                      "displacement",
-                      Patterns::Selection("displacement|opening|slip|dissipation|automatic"),
-                      "The constraint that fixes each load step, the load factor being an unknown "
-                      "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
-                      "opening of the widest-open intact cohesive point grow by the increment "
-                      "(indirect displacement control, passes snap-backs); 'slip' the same with the "
-                      "slip of the most slipped point (shear tests); 'dissipation' starts "
-                      "under displacement control and, once the faces dissipate, prescribes the "
-                      "energy each step releases (Gutierrez 2004; Verhoosel, Remmers and Gutierrez "
-                      "2009); 'automatic' does the same and returns to displacement control when "
-                      "the response hardens.");
-    prm.declare_entry("Initial increment",
-                      initial_increment,
-                      Patterns::Double(0.),
-                      "First load-factor increment [m for displacement loads, Pa for tractions]; "
-                      "range > 0. Later increments adapt to the Newton iteration count.");
-    prm.declare_entry("Minimum increment",
-                      "1e-12",
-                      Patterns::Double(0.),
-                      "Cutbacks below this increment stop the run [same unit]; range > 0.");
-    prm.declare_entry("Maximum increment",
-                      maximum_increment,
-                      Patterns::Double(0.),
-                      "Largest increment [same unit]; range >= Initial increment.");
-    prm.declare_entry("Maximum steps",
-                      "2000",
-                      Patterns::Integer(1),
-                      "The run stops after this many converged steps [-]; range >= 1.");
-    prm.declare_entry("Maximum cutbacks",
-                      "12",
-                      Patterns::Integer(0),
-                      "Successive halvings of a failing step before the run stops [-]; range >= 0.");
-    prm.declare_entry("Target iterations",
-                      "4",
-                      Patterns::Integer(1),
-                      "Increments grow when Newton needs fewer iterations, shrink when it needs "
-                      "more [-]; range >= 1.");
-    prm.declare_entry("Peak resolution",
-                      "0.01",
-                      Patterns::Double(0.),
-                      "Under displacement control a step whose force-displacement slope falls "
-                      "below half the previous one (near a peak) is repeated with halved "
-                      "increments until it is shorter than this fraction of the load factor, so "
-                      "the peak is resolved whatever the increments elsewhere [-]; range > 0.");
-    prm.declare_entry("Initial dissipation increment",
-                      "0.005",
-                      Patterns::Double(0.),
-                      "Largest energy the first dissipation-controlled step releases, as a fraction "
-                      "of the external work done so far [-]; range > 0.");
-    prm.declare_entry("Maximum dissipation increment",
-                      "0.03",
-                      Patterns::Double(0.),
-                      "Largest energy one step releases, as a fraction of the external work done so "
-                      "far [-]; range >= Initial dissipation increment.");
-    prm.declare_entry("Energy tolerance",
-                      "0.05",
-                      Patterns::Double(0.),
-                      "Under displacement control a converged step is accepted only if its "
-                      "trapezoidal external work matches "
-                      "the change of stored and dissipated energy to this fraction; otherwise it "
-                      "is redone with half the increment (this catches steps that jump over a "
-                      "peak) [-]; range > 0.");
-    prm.declare_entry("Stop force fraction",
-                      "0",
-                      Patterns::Double(0., 1.),
-                      "After the peak, stop when the force falls below this fraction of it; 0 = "
-                      "run on (to separation or the target) [-]; range [0, 1).");
-    prm.declare_entry("Loading velocity",
-                      "1e-8",
-                      Patterns::Double(0.),
-                      "Only for the 'time' column: time = accumulated control displacement / "
-                      "velocity, the paper's axis (its runs used 1e-8 m/s) [m/s]; range > 0.");
-    prm.leave_subsection();
-  }
+void
+PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
+                                            const std::string &initial_increment,
+                                            const std::string &maximum_increment)
+{
+  prm.enter_subsection("Path following");
+  prm.declare_entry("Control",
+                    "displacement",
+                    Patterns::Selection("displacement|opening|slip|dissipation|automatic"),
+                    "The constraint that fixes each load step, the load factor being an unknown "
+                    "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
+                    "opening of the widest-open intact cohesive point grow by the increment "
+                    "(indirect displacement control, passes snap-backs); 'slip' the same with the "
+                    "slip of the most slipped point (shear tests); 'dissipation' starts "
+                    "under displacement control and, once the faces dissipate, prescribes the "
+                    "energy each step releases (Gutierrez 2004; Verhoosel, Remmers and Gutierrez "
+                    "2009); 'automatic' does the same and returns to displacement control when "
+                    "the response hardens.");
+  prm.declare_entry("Initial increment",
+                    initial_increment,
+                    Patterns::Double(0.),
+                    "First load-factor increment [m for displacement loads, Pa for tractions]; "
+                    "range > 0. Later increments adapt to the Newton iteration count.");
+  prm.declare_entry("Minimum increment",
+                    "1e-12",
+                    Patterns::Double(0.),
+                    "Cutbacks below this increment stop the run [same unit]; range > 0.");
+  prm.declare_entry("Maximum increment",
+                    maximum_increment,
+                    Patterns::Double(0.),
+                    "Largest increment [same unit]; range >= Initial increment.");
+  prm.declare_entry("Maximum steps",
+                    "2000",
+                    Patterns::Integer(1),
+                    "The run stops after this many converged steps [-]; range >= 1.");
+  prm.declare_entry("Maximum cutbacks",
+                    "12",
+                    Patterns::Integer(0),
+                    "Successive halvings of a failing step before the run stops [-]; range >= 0.");
+  prm.declare_entry("Target iterations",
+                    "4",
+                    Patterns::Integer(1),
+                    "Increments grow when Newton needs fewer iterations, shrink when it needs "
+                    "more [-]; range >= 1.");
+  prm.declare_entry("Peak resolution",
+                    "0.01",
+                    Patterns::Double(0.),
+                    "Under displacement control a step whose force-displacement slope falls "
+                    "below half the previous one (near a peak) is repeated with halved "
+                    "increments until it is shorter than this fraction of the load factor, so "
+                    "the peak is resolved whatever the increments elsewhere [-]; range > 0.");
+  prm.declare_entry("Initial dissipation increment",
+                    "0.005",
+                    Patterns::Double(0.),
+                    "Largest energy the first dissipation-controlled step releases, as a fraction "
+                    "of the external work done so far [-]; range > 0.");
+  prm.declare_entry("Maximum dissipation increment",
+                    "0.03",
+                    Patterns::Double(0.),
+                    "Largest energy one step releases, as a fraction of the external work done so "
+                    "far [-]; range >= Initial dissipation increment.");
+  prm.declare_entry("Energy tolerance",
+                    "0.05",
+                    Patterns::Double(0.),
+                    "Under displacement control a converged step is accepted only if its "
+                    "trapezoidal external work matches "
+                    "the change of stored and dissipated energy to this fraction; otherwise it "
+                    "is redone with half the increment (this catches steps that jump over a "
+                    "peak) [-]; range > 0.");
+  prm.declare_entry("Stop force fraction",
+                    "0",
+                    Patterns::Double(0., 1.),
+                    "After the peak, stop when the force falls below this fraction of it; 0 = "
+                    "run on (to separation or the target) [-]; range [0, 1).");
+  prm.declare_entry("Loading velocity",
+                    "1e-8",
+                    Patterns::Double(0.),
+                    "Only for the 'time' column: time = accumulated control displacement / "
+                    "velocity, the paper's axis (its runs used 1e-8 m/s) [m/s]; range > 0.");
+  prm.leave_subsection();
+}
 
-  void
-  PathFollowingParameters::parse_parameters(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Path following");
-    control           = prm.get("Control");
-    initial_increment = prm.get_double("Initial increment");
-    minimum_increment = prm.get_double("Minimum increment");
-    maximum_increment = prm.get_double("Maximum increment");
-    maximum_steps     = prm.get_integer("Maximum steps");
-    maximum_cutbacks  = prm.get_integer("Maximum cutbacks");
-    target_iterations = prm.get_integer("Target iterations");
-    peak_resolution   = prm.get_double("Peak resolution");
-    initial_dissipation_increment = prm.get_double("Initial dissipation increment");
-    maximum_dissipation_increment = prm.get_double("Maximum dissipation increment");
-    stop_force_fraction           = prm.get_double("Stop force fraction");
-    energy_tolerance              = prm.get_double("Energy tolerance");
-    loading_velocity  = prm.get_double("Loading velocity");
-    prm.leave_subsection();
-    const std::string path = "Path following/";
-    check_entry(initial_increment > 0., path + "Initial increment", initial_increment, "> 0");
-    check_entry(minimum_increment > 0. && minimum_increment <= initial_increment,
-                path + "Minimum increment",
-                minimum_increment,
-                "a value in (0, Initial increment]");
-    check_entry(maximum_increment >= initial_increment,
-                path + "Maximum increment",
-                maximum_increment,
-                ">= Initial increment");
-    check_entry(peak_resolution > 0., path + "Peak resolution", peak_resolution, "> 0");
-    check_entry(initial_dissipation_increment > 0.,
-                path + "Initial dissipation increment",
-                initial_dissipation_increment,
-                "> 0");
-    check_entry(maximum_dissipation_increment >= initial_dissipation_increment,
-                path + "Maximum dissipation increment",
-                maximum_dissipation_increment,
-                ">= Initial dissipation increment");
-    check_entry(energy_tolerance > 0., path + "Energy tolerance", energy_tolerance, "> 0");
-    check_entry(stop_force_fraction < 1.,
-                path + "Stop force fraction",
-                stop_force_fraction,
-                "a value in [0, 1)");
-    check_entry(loading_velocity > 0., path + "Loading velocity", loading_velocity, "> 0 (m/s)");
-  }
+void
+PathFollowingParameters::parse_parameters(ParameterHandler &prm)
+{
+  prm.enter_subsection("Path following");
+  control                       = prm.get("Control");
+  initial_increment             = prm.get_double("Initial increment");
+  minimum_increment             = prm.get_double("Minimum increment");
+  maximum_increment             = prm.get_double("Maximum increment");
+  maximum_steps                 = prm.get_integer("Maximum steps");
+  maximum_cutbacks              = prm.get_integer("Maximum cutbacks");
+  target_iterations             = prm.get_integer("Target iterations");
+  peak_resolution               = prm.get_double("Peak resolution");
+  initial_dissipation_increment = prm.get_double("Initial dissipation increment");
+  maximum_dissipation_increment = prm.get_double("Maximum dissipation increment");
+  stop_force_fraction           = prm.get_double("Stop force fraction");
+  energy_tolerance              = prm.get_double("Energy tolerance");
+  loading_velocity              = prm.get_double("Loading velocity");
+  prm.leave_subsection();
+  const std::string path = "Path following/";
+  check_entry(initial_increment > 0., path + "Initial increment", initial_increment, "> 0");
+  check_entry(minimum_increment > 0. && minimum_increment <= initial_increment,
+              path + "Minimum increment",
+              minimum_increment,
+              "a value in (0, Initial increment]");
+  check_entry(maximum_increment >= initial_increment,
+              path + "Maximum increment",
+              maximum_increment,
+              ">= Initial increment");
+  check_entry(peak_resolution > 0., path + "Peak resolution", peak_resolution, "> 0");
+  check_entry(initial_dissipation_increment > 0.,
+              path + "Initial dissipation increment",
+              initial_dissipation_increment,
+              "> 0");
+  check_entry(maximum_dissipation_increment >= initial_dissipation_increment,
+              path + "Maximum dissipation increment",
+              maximum_dissipation_increment,
+              ">= Initial dissipation increment");
+  check_entry(energy_tolerance > 0., path + "Energy tolerance", energy_tolerance, "> 0");
+  check_entry(stop_force_fraction < 1.,
+              path + "Stop force fraction",
+              stop_force_fraction,
+              "a value in [0, 1)");
+  check_entry(loading_velocity > 0., path + "Loading velocity", loading_velocity, "> 0 (m/s)");
+}
 } // namespace ljcz

@@ -4,262 +4,254 @@
 
 namespace ljcz
 {
-  template <int dim>
-  SparseSystem<dim>::SparseSystem(DGModel<dim> &model, const std::string &amesos_solver)
-    : dg(model)
-    , solver_name(amesos_solver)
-  {
-    dg.initialize_vector(u);
-    dg.initialize_vector(u_ghosted, true);
-    dg.initialize_vector(internal_force);
-    dg.initialize_vector(r);
-    // Writable ghost entries: cohesive faces on a partition boundary add into the neighbour's dofs.
-    cohesive_force.reinit(dg.locally_owned_dofs(),
-                          dg.locally_relevant_dofs(),
-                          dg.communicator(),
-                          true);
-    const unsigned int n_loads = dg.description().n_loads;
-    q.resize(n_loads);
-    for (auto &vector : q)
-      dg.initialize_vector(vector);
-    conjugates.assign(n_loads, 0.);
-    lift_stiffness.assign(n_loads, std::vector<double>(n_loads, 0.));
-    lifts_ghosted.resize(n_loads);
-    for (unsigned int k = 0; k < n_loads; ++k)
-      {
-        dg.initialize_vector(lifts_ghosted[k], true);
-        lifts_ghosted[k] = dg.lift(k);
-      }
-    for (const ConstrainedDof &dof : dg.constrained_dofs())
-      prescribed_rows.push_back(dof.index);
-    tangent.reinit(dg.bulk_matrix());
-    bulk_norm = dg.bulk_matrix().linfty_norm();
-  }
-
-
-  template <int dim>
-  void
-  SparseSystem<dim>::initialize_vector(VectorType &vector) const
-  {
+template <int dim>
+SparseSystem<dim>::SparseSystem(DGModel<dim> &model, const std::string &amesos_solver)
+    : dg(model), solver_name(amesos_solver)
+{
+  dg.initialize_vector(u);
+  dg.initialize_vector(u_ghosted, true);
+  dg.initialize_vector(internal_force);
+  dg.initialize_vector(r);
+  // Writable ghost entries: cohesive faces on a partition boundary add into the neighbour's dofs.
+  cohesive_force.reinit(
+      dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
+  const unsigned int n_loads = dg.description().n_loads;
+  q.resize(n_loads);
+  for (auto &vector : q)
     dg.initialize_vector(vector);
-  }
+  conjugates.assign(n_loads, 0.);
+  lift_stiffness.assign(n_loads, std::vector<double>(n_loads, 0.));
+  lifts_ghosted.resize(n_loads);
+  for (unsigned int k = 0; k < n_loads; ++k)
+    {
+      dg.initialize_vector(lifts_ghosted[k], true);
+      lifts_ghosted[k] = dg.lift(k);
+    }
+  for (const ConstrainedDof &dof : dg.constrained_dofs())
+    prescribed_rows.push_back(dof.index);
+  tangent.reinit(dg.bulk_matrix());
+  bulk_norm = dg.bulk_matrix().linfty_norm();
+}
 
+template <int dim>
+void
+SparseSystem<dim>::initialize_vector(VectorType &vector) const
+{
+  dg.initialize_vector(vector);
+}
 
-  template <int dim>
-  void
-  SparseSystem<dim>::evaluate(const VectorType          &x,
-                              const std::vector<double> &loads,
-                              const bool                 with_tangent)
-  {
-    const unsigned int n_loads = loads.size();
-    u                          = x;
-    for (unsigned int k = 0; k < n_loads; ++k)
-      if (dg.is_displacement_load(k))
-        u.add(loads[k], dg.lift(k));
-    u_ghosted = u;
-    floor     = 100. * std::numeric_limits<double>::epsilon() * bulk_norm * u.linfty_norm();
+template <int dim>
+void
+SparseSystem<dim>::evaluate(const VectorType          &x,
+                            const std::vector<double> &loads,
+                            const bool                 with_tangent)
+{
+  const unsigned int n_loads = loads.size();
+  u                          = x;
+  for (unsigned int k = 0; k < n_loads; ++k)
+    if (dg.is_displacement_load(k))
+      u.add(loads[k], dg.lift(k));
+  u_ghosted = u;
+  floor     = 100. * std::numeric_limits<double>::epsilon() * bulk_norm * u.linfty_norm();
 
-    if (with_tangent)
-      tangent.copy_from(dg.bulk_matrix());
-    cohesive_force = 0.;
-    dg.interface().evaluate([this](const dealii::types::global_dof_index i) { return u_ghosted(i); },
-                            with_tangent,
-                            [&](const unsigned int face,
-                                const dealii::Vector<double>     &local_residual,
-                                const dealii::FullMatrix<double> &local_tangent) {
-                              const auto &dofs = dg.interface().dofs_of_face(face);
-                              cohesive_force.add(dofs, local_residual);
-                              if (with_tangent)
-                                tangent.add(dofs, local_tangent);
-                            });
-    cohesive_force.compress(dealii::VectorOperation::add);
+  if (with_tangent)
+    tangent.copy_from(dg.bulk_matrix());
+  cohesive_force = 0.;
+  dg.interface().evaluate([this](const dealii::types::global_dof_index i) { return u_ghosted(i); },
+                          with_tangent,
+                          [&](const unsigned int                face,
+                              const dealii::Vector<double>     &local_residual,
+                              const dealii::FullMatrix<double> &local_tangent) {
+                            const auto &dofs = dg.interface().dofs_of_face(face);
+                            cohesive_force.add(dofs, local_residual);
+                            if (with_tangent)
+                              tangent.add(dofs, local_tangent);
+                          });
+  cohesive_force.compress(dealii::VectorOperation::add);
 
-    dg.bulk_matrix().vmult(internal_force, u);
-    internal_force += cohesive_force;
+  dg.bulk_matrix().vmult(internal_force, u);
+  internal_force += cohesive_force;
 
-    r = internal_force;
-    double external = 0.;
-    scale           = 0.;
-    for (unsigned int k = 0; k < n_loads; ++k)
-      if (dg.is_displacement_load(k))
-        {
-          conjugates[k] = dg.lift(k) * internal_force;
-          scale += conjugates[k] * conjugates[k];
-        }
-      else
-        {
-          r.add(-loads[k], dg.traction_load(k));
-          conjugates[k] = dg.traction_load(k) * u;
-          external += std::abs(loads[k]) * dg.traction_load(k).l2_norm();
-        }
-    for (const ConstrainedDof &dof : dg.constrained_dofs())
-      r[dof.index] = 0.;
-    r.compress(dealii::VectorOperation::insert);
-    scale = std::sqrt(scale) + external;
-
-    // 0.5 u . K u through u . f_int = x . R + sum_k lambda_k conj_k, exactly: the
-    // conjugate forces are accurate, while u . K u sums the large penalty terms of
-    // the bonded faces, which cancel.
-    energy = x * r - dg.interface().traction_work(dg.communicator());
-    for (unsigned int k = 0; k < n_loads; ++k)
-      energy += loads[k] * conjugates[k];
-    energy *= 0.5;
-
-    if (with_tangent)
+  r               = internal_force;
+  double external = 0.;
+  scale           = 0.;
+  for (unsigned int k = 0; k < n_loads; ++k)
+    if (dg.is_displacement_load(k))
       {
-        tangent.compress(dealii::VectorOperation::add);
-        for (unsigned int k = 0; k < n_loads; ++k)
-          {
-            if (dg.is_displacement_load(k))
-              {
-                tangent.vmult(q[k], dg.lift(k));
-                for (unsigned int j = 0; j < n_loads; ++j)
-                  lift_stiffness[j][k] = dg.is_displacement_load(j) ? dg.lift(j) * q[k] : 0.;
-              }
-            else
-              {
-                q[k] = dg.traction_load(k);
-                q[k] *= -1.;
-              }
-            for (const ConstrainedDof &dof : dg.constrained_dofs())
-              q[k][dof.index] = 0.;
-            q[k].compress(dealii::VectorOperation::insert);
-          }
-        tangent.clear_rows(prescribed_rows, 1.);
-        direct = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
-          control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, solver_name));
-        direct->initialize(tangent);
-      }
-  }
-
-
-  template <int dim>
-  const typename SparseSystem<dim>::VectorType &
-  SparseSystem<dim>::residual() const
-  {
-    return r;
-  }
-
-  template <int dim>
-  const typename SparseSystem<dim>::VectorType &
-  SparseSystem<dim>::load_derivative(const unsigned int load) const
-  {
-    return q[load];
-  }
-
-  template <int dim>
-  void
-  SparseSystem<dim>::solve(const VectorType &rhs, VectorType &solution)
-  {
-    direct->solve(solution, rhs);
-  }
-
-  template <int dim>
-  void
-  SparseSystem<dim>::conjugate_derivatives(const unsigned int   load,
-                                           VectorType          &gradient,
-                                           std::vector<double> &d_loads) const
-  {
-    if (dg.is_displacement_load(load))
-      {
-        gradient = q[load];
-        d_loads  = lift_stiffness[load];
+        conjugates[k] = dg.lift(k) * internal_force;
+        scale += conjugates[k] * conjugates[k];
       }
     else
       {
-        // d (f_k . u) / dx = f_k on the free dofs; f_k has no entries on prescribed ones.
-        gradient = dg.traction_load(load);
-        d_loads.assign(q.size(), 0.);
+        r.add(-loads[k], dg.traction_load(k));
+        conjugates[k] = dg.traction_load(k) * u;
+        external += std::abs(loads[k]) * dg.traction_load(k).l2_norm();
       }
-  }
+  for (const ConstrainedDof &dof : dg.constrained_dofs())
+    r[dof.index] = 0.;
+  r.compress(dealii::VectorOperation::insert);
+  scale = std::sqrt(scale) + external;
 
+  // 0.5 u . K u through u . f_int = x . R + sum_k lambda_k conj_k, exactly: the
+  // conjugate forces are accurate, while u . K u sums the large penalty terms of
+  // the bonded faces, which cancel.
+  energy = x * r - dg.interface().traction_work(dg.communicator());
+  for (unsigned int k = 0; k < n_loads; ++k)
+    energy += loads[k] * conjugates[k];
+  energy *= 0.5;
 
-  template <int dim>
-  void
-  SparseSystem<dim>::jump_functional(const unsigned int            point,
-                                     const dealii::Tensor<1, dim> &direction,
-                                     VectorType                   &a,
-                                     std::vector<double>          &b) const
-  {
-    const CohesiveInterface<dim> &interface = dg.interface();
-    VectorType                    writable;
-    writable.reinit(dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
-    b.assign(lifts_ghosted.size(), 0.);
-    const unsigned int first = interface.first_global_point();
-    if (point >= first && point < first + interface.n_points())
-      {
-        const unsigned int face = (point - first) / interface.points_per_face();
-        const unsigned int q    = (point - first) % interface.points_per_face();
-        const auto        &dofs = interface.dofs_of_face(face);
-        for (unsigned int j = 0; j < dofs.size(); ++j)
-          {
-            const double weight = interface.jump_basis(face, q, j) * direction;
-            writable(dofs[j]) += weight;
-            for (unsigned int k = 0; k < b.size(); ++k)
-              b[k] += weight * lifts_ghosted[k](dofs[j]);
-          }
-      }
-    writable.compress(dealii::VectorOperation::add);
-    dg.initialize_vector(a);
-    a = writable;
-    // Prescribed dofs move with the loads (counted in b), not with x.
-    for (const ConstrainedDof &dof : dg.constrained_dofs())
-      a[dof.index] = 0.;
-    a.compress(dealii::VectorOperation::insert);
-    for (double &value : b)
-      value = dealii::Utilities::MPI::sum(value, dg.communicator());
-  }
+  if (with_tangent)
+    {
+      tangent.compress(dealii::VectorOperation::add);
+      for (unsigned int k = 0; k < n_loads; ++k)
+        {
+          if (dg.is_displacement_load(k))
+            {
+              tangent.vmult(q[k], dg.lift(k));
+              for (unsigned int j = 0; j < n_loads; ++j)
+                lift_stiffness[j][k] = dg.is_displacement_load(j) ? dg.lift(j) * q[k] : 0.;
+            }
+          else
+            {
+              q[k] = dg.traction_load(k);
+              q[k] *= -1.;
+            }
+          for (const ConstrainedDof &dof : dg.constrained_dofs())
+            q[k][dof.index] = 0.;
+          q[k].compress(dealii::VectorOperation::insert);
+        }
+      tangent.clear_rows(prescribed_rows, 1.);
+      direct = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
+          control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, solver_name));
+      direct->initialize(tangent);
+    }
+}
 
+template <int dim>
+const typename SparseSystem<dim>::VectorType &
+SparseSystem<dim>::residual() const
+{
+  return r;
+}
 
-  template <int dim>
-  double
-  SparseSystem<dim>::conjugate(const unsigned int load) const
-  {
-    return conjugates[load];
-  }
+template <int dim>
+const typename SparseSystem<dim>::VectorType &
+SparseSystem<dim>::load_derivative(const unsigned int load) const
+{
+  return q[load];
+}
 
-  template <int dim>
-  double
-  SparseSystem<dim>::force_scale() const
-  {
-    return scale;
-  }
+template <int dim>
+void
+SparseSystem<dim>::solve(const VectorType &rhs, VectorType &solution)
+{
+  direct->solve(solution, rhs);
+}
 
-  template <int dim>
-  double
-  SparseSystem<dim>::roundoff_floor() const
-  {
-    return floor;
-  }
+template <int dim>
+void
+SparseSystem<dim>::conjugate_derivatives(const unsigned int   load,
+                                         VectorType          &gradient,
+                                         std::vector<double> &d_loads) const
+{
+  if (dg.is_displacement_load(load))
+    {
+      gradient = q[load];
+      d_loads  = lift_stiffness[load];
+    }
+  else
+    {
+      // d (f_k . u) / dx = f_k on the free dofs; f_k has no entries on prescribed ones.
+      gradient = dg.traction_load(load);
+      d_loads.assign(q.size(), 0.);
+    }
+}
 
-  template <int dim>
-  double
-  SparseSystem<dim>::elastic_energy() const
-  {
-    return energy;
-  }
+template <int dim>
+void
+SparseSystem<dim>::jump_functional(const unsigned int            point,
+                                   const dealii::Tensor<1, dim> &direction,
+                                   VectorType                   &a,
+                                   std::vector<double>          &b) const
+{
+  const CohesiveInterface<dim> &interface = dg.interface();
+  VectorType                    writable;
+  writable.reinit(dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
+  b.assign(lifts_ghosted.size(), 0.);
+  const unsigned int first = interface.first_global_point();
+  if (point >= first && point < first + interface.n_points())
+    {
+      const unsigned int face = (point - first) / interface.points_per_face();
+      const unsigned int q    = (point - first) % interface.points_per_face();
+      const auto        &dofs = interface.dofs_of_face(face);
+      for (unsigned int j = 0; j < dofs.size(); ++j)
+        {
+          const double weight = interface.jump_basis(face, q, j) * direction;
+          writable(dofs[j]) += weight;
+          for (unsigned int k = 0; k < b.size(); ++k)
+            b[k] += weight * lifts_ghosted[k](dofs[j]);
+        }
+    }
+  writable.compress(dealii::VectorOperation::add);
+  dg.initialize_vector(a);
+  a = writable;
+  // Prescribed dofs move with the loads (counted in b), not with x.
+  for (const ConstrainedDof &dof : dg.constrained_dofs())
+    a[dof.index] = 0.;
+  a.compress(dealii::VectorOperation::insert);
+  for (double &value : b)
+    value = dealii::Utilities::MPI::sum(value, dg.communicator());
+}
 
-  template <int dim>
-  const typename SparseSystem<dim>::VectorType &
-  SparseSystem<dim>::displacement() const
-  {
-    return u_ghosted;
-  }
+template <int dim>
+double
+SparseSystem<dim>::conjugate(const unsigned int load) const
+{
+  return conjugates[load];
+}
 
-  template <int dim>
-  DGModel<dim> &
-  SparseSystem<dim>::model()
-  {
-    return dg;
-  }
+template <int dim>
+double
+SparseSystem<dim>::force_scale() const
+{
+  return scale;
+}
 
-  template <int dim>
-  const dealii::TrilinosWrappers::SparseMatrix &
-  SparseSystem<dim>::tangent_matrix() const
-  {
-    return tangent;
-  }
+template <int dim>
+double
+SparseSystem<dim>::roundoff_floor() const
+{
+  return floor;
+}
 
-  template class SparseSystem<2>;
-  template class SparseSystem<3>;
+template <int dim>
+double
+SparseSystem<dim>::elastic_energy() const
+{
+  return energy;
+}
+
+template <int dim>
+const typename SparseSystem<dim>::VectorType &
+SparseSystem<dim>::displacement() const
+{
+  return u_ghosted;
+}
+
+template <int dim>
+DGModel<dim> &
+SparseSystem<dim>::model()
+{
+  return dg;
+}
+
+template <int dim>
+const dealii::TrilinosWrappers::SparseMatrix &
+SparseSystem<dim>::tangent_matrix() const
+{
+  return tangent;
+}
+
+template class SparseSystem<2>;
+template class SparseSystem<3>;
 } // namespace ljcz

@@ -7,27 +7,27 @@
 
 namespace ljcz
 {
-  /**
-   * Comma-separated table with one header line. Every row is flushed as it is
-   * written, so a run that stops early leaves the converged rows intact.
-   */
-  class CsvWriter
-  {
-  public:
-    CsvWriter(const std::string &filename, const std::vector<std::string> &columns);
+/**
+ * Comma-separated table with one header line. Every row is flushed as it is
+ * written, so a run that stops early leaves the converged rows intact.
+ */
+class CsvWriter
+{
+public:
+  CsvWriter(const std::string &filename, const std::vector<std::string> &columns);
 
-    /// Write one row; throws if a value is NaN or Inf (never written to an output).
-    void
-    write_row(const std::vector<double> &values);
+  /// Write one row; throws if a value is NaN or Inf (never written to an output).
+  void
+  write_row(const std::vector<double> &values);
 
-    const std::vector<std::string> &
-    column_names() const;
+  const std::vector<std::string> &
+  column_names() const;
 
-  private:
-    std::string              filename;
-    std::vector<std::string> columns;
-    std::ofstream            file;
-  };
+private:
+  std::string              filename;
+  std::vector<std::string> columns;
+  std::ofstream            file;
+};
 } // namespace ljcz
 
 #endif

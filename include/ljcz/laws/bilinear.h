@@ -5,106 +5,105 @@
 
 namespace ljcz::CohesiveLaws
 {
-  /// One bilinear curve: linear to the strength at delta0, linear softening to zero at delta_c.
-  struct BilinearCurve
+/// One bilinear curve: linear to the strength at delta0, linear softening to zero at delta_c.
+struct BilinearCurve
+{
+  double strength = 0.;
+  double delta0   = 0.;
+  double delta_c  = 0.;
+
+  Branch
+  operator()(const double d) const
   {
-    double strength = 0.;
-    double delta0   = 0.;
-    double delta_c  = 0.;
+    if (d <= delta0)
+      return {strength * d / delta0, strength / delta0, 0.5 * strength * d * d / delta0};
+    const double softening = strength / (delta_c - delta0);
+    if (d >= delta_c)
+      return {0., 0., 0.5 * strength * delta_c};
+    const double traction = softening * (delta_c - d);
+    return {traction, -softening, 0.5 * strength * delta_c - 0.5 * traction * (delta_c - d)};
+  }
+};
 
-    Branch
-    operator()(const double d) const
-    {
-      if (d <= delta0)
-        return {strength * d / delta0, strength / delta0, 0.5 * strength * d * d / delta0};
-      const double softening = strength / (delta_c - delta0);
-      if (d >= delta_c)
-        return {0., 0., 0.5 * strength * delta_c};
-      const double traction = softening * (delta_c - d);
-      return {traction, -softening, 0.5 * strength * delta_c - 0.5 * traction * (delta_c - d)};
-    }
-  };
+struct BilinearEnvelope
+{
+  BilinearCurve normal;
+  BilinearCurve tangential;
+  double        k_compression = 0.;
 
-  struct BilinearEnvelope
+  double peak_opening   = 0.;
+  double peak_slip      = 0.;
+  double cutoff_opening = 0.;
+  double cutoff_slip    = 0.;
+  /// A linear rise stores exactly the secant triangle: the secant rule starts at the peak.
+  double secant_opening = 0.;
+  double secant_slip    = 0.;
+
+  Branch
+  tension(const double dn) const
   {
-    BilinearCurve normal;
-    BilinearCurve tangential;
-    double        k_compression = 0.;
+    return normal(dn);
+  }
 
-    double peak_opening   = 0.;
-    double peak_slip      = 0.;
-    double cutoff_opening = 0.;
-    double cutoff_slip    = 0.;
-    /// A linear rise stores exactly the secant triangle: the secant rule starts at the peak.
-    double secant_opening = 0.;
-    double secant_slip    = 0.;
-
-    Branch
-    tension(const double dn) const
-    {
-      return normal(dn);
-    }
-
-    Branch
-    compression(const double dn) const
-    {
-      return {k_compression * dn, k_compression, 0.5 * k_compression * dn * dn};
-    }
-
-    Branch
-    shear(const double s) const
-    {
-      return tangential(s);
-    }
-
-    double
-    shear_secant(const double s) const
-    {
-      return s <= tangential.delta0 ? tangential.strength / tangential.delta0 :
-                                      tangential(s).traction / s;
-    }
-
-    /// The elliptic analogue of the LJ rho* rule: exact pure-mode cut-offs.
-    bool
-    breaks(const double dn_plus, const double s) const
-    {
-      const double xn = dn_plus / cutoff_opening, xs = s / cutoff_slip;
-      return xn * xn + xs * xs >= 1.;
-    }
-  };
-
-  /**
-   * Bilinear law (linear to the strength, linear softening), with the same
-   * irreversibility, breakage, contact and friction rules as the LJ law, so
-   * scenes can compare laws. Normal and shear curves share the initial stiffness.
-   */
-  template <int dim>
-  class Bilinear : public EnvelopeLaw<dim, BilinearEnvelope>
+  Branch
+  compression(const double dn) const
   {
-  public:
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    return {k_compression * dn, k_compression, 0.5 * k_compression * dn * dn};
+  }
 
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
+  Branch
+  shear(const double s) const
+  {
+    return tangential(s);
+  }
 
-    double
-    tensile_strength() const override;
-    double
-    initial_normal_stiffness() const override;
-    double
-    peak_opening() const override;
-    double
-    cutoff_opening() const override;
-    double
-    mode_I_fracture_energy() const override;
-    double
-    mode_II_fracture_energy() const override;
-    double
-    shear_strength() const override;
-    std::vector<std::pair<std::string, double>>
-    constants() const override;
-  };
+  double
+  shear_secant(const double s) const
+  {
+    return s <= tangential.delta0 ? tangential.strength / tangential.delta0
+                                  : tangential(s).traction / s;
+  }
+
+  /// The elliptic analogue of the LJ rho* rule: exact pure-mode cut-offs.
+  bool
+  breaks(const double dn_plus, const double s) const
+  {
+    const double xn = dn_plus / cutoff_opening, xs = s / cutoff_slip;
+    return xn * xn + xs * xs >= 1.;
+  }
+};
+
+/**
+ * Bilinear law (linear to the strength, linear softening), with the same
+ * irreversibility, breakage, contact and friction rules as the LJ law, so
+ * scenes can compare laws. Normal and shear curves share the initial stiffness.
+ */
+template <int dim> class Bilinear : public EnvelopeLaw<dim, BilinearEnvelope>
+{
+public:
+  static void
+  declare_parameters(dealii::ParameterHandler &prm);
+
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+
+  double
+  tensile_strength() const override;
+  double
+  initial_normal_stiffness() const override;
+  double
+  peak_opening() const override;
+  double
+  cutoff_opening() const override;
+  double
+  mode_I_fracture_energy() const override;
+  double
+  mode_II_fracture_energy() const override;
+  double
+  shear_strength() const override;
+  std::vector<std::pair<std::string, double>>
+  constants() const override;
+};
 } // namespace ljcz::CohesiveLaws
 
 #endif

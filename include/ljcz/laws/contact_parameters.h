@@ -7,20 +7,20 @@
 
 namespace ljcz::CohesiveLaws
 {
-  /// The compression and friction entries every registered law shares.
-  struct ContactParameters
-  {
-    double friction_angle     = 0.;
-    double compression_factor = 30.;
-    double stick_factor       = 1.;
+/// The compression and friction entries every registered law shares.
+struct ContactParameters
+{
+  double friction_angle     = 0.;
+  double compression_factor = 30.;
+  double stick_factor       = 1.;
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm, const std::string &default_compression_factor);
+  static void
+  declare_parameters(dealii::ParameterHandler &prm, const std::string &default_compression_factor);
 
-    /// Parse and check; `path` is the subsection path used in error messages.
-    void
-    parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
-  };
+  /// Parse and check; `path` is the subsection path used in error messages.
+  void
+  parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
+};
 } // namespace ljcz::CohesiveLaws
 
 #endif

@@ -6,176 +6,177 @@
 
 namespace ljcz::CohesiveLaws
 {
-  /// Dimensionless figures of the LJ curves, found once by root finding.
-  struct LennardJonesShape
-  {
-    /// Peak of g: f(a + x*) = f(b + x*).
-    double x_star;
-    double g_star;
-    /// Normal cut-off x_c = r_d - r_e.
-    double x_cut;
-    /// Peak of h and its value.
-    double y_peak;
-    double h_max;
-    /// Shear cut-off y_c = sqrt(r_d^2 - r_e^2).
-    double y_cut;
-    /// Where the secant rule starts: max(peak, first point past it with Psi = x T / 2).
-    double x_secant;
-    double y_secant;
+/// Dimensionless figures of the LJ curves, found once by root finding.
+struct LennardJonesShape
+{
+  /// Peak of g: f(a + x*) = f(b + x*).
+  double x_star;
+  double g_star;
+  /// Normal cut-off x_c = r_d - r_e.
+  double x_cut;
+  /// Peak of h and its value.
+  double y_peak;
+  double h_max;
+  /// Shear cut-off y_c = sqrt(r_d^2 - r_e^2).
+  double y_cut;
+  /// Where the secant rule starts: max(peak, first point past it with Psi = x T / 2).
+  double x_secant;
+  double y_secant;
 
-    static const LennardJonesShape &
-    get();
-  };
+  static const LennardJonesShape &
+  get();
+};
 
-  enum class Calibration
-  {
-    /// K and l from sigma_t and G_I so that peak = sigma_t and area = G_I exactly.
-    exact,
-    /// The paper's literal chain (Eqs. 17, 18, 24, 25, 34, 44, 45); peak 1.0132 sigma_t.
-    paper
-  };
+enum class Calibration
+{
+  /// K and l from sigma_t and G_I so that peak = sigma_t and area = G_I exactly.
+  exact,
+  /// The paper's literal chain (Eqs. 17, 18, 24, 25, 34, 44, 45); peak 1.0132 sigma_t.
+  paper
+};
 
-  /**
-   * The LJ curves in SI units: T_n = K g(dn / l), T_s = K_s h(|ds| / l), with
-   * the capped C1 compression branch (lj-cohesive-law.md sections 3, 4, 7).
-   */
-  struct LennardJonesEnvelope
-  {
-    double K   = 0.;
-    double l   = 0.;
-    double K_s = 0.;
-    double k0  = 0.;
+/**
+ * The LJ curves in SI units: T_n = K g(dn / l), T_s = K_s h(|ds| / l), with
+ * the capped C1 compression branch (lj-cohesive-law.md sections 3, 4, 7).
+ */
+struct LennardJonesEnvelope
+{
+  double K   = 0.;
+  double l   = 0.;
+  double K_s = 0.;
+  double k0  = 0.;
 
-    double peak_opening   = 0.;
-    double peak_slip      = 0.;
-    double cutoff_opening = 0.;
-    double cutoff_slip    = 0.;
-    double strength       = 0.;
-    double tau_max        = 0.;
-    /// Unloading follows the secant once the maximum exceeds these (see EnvelopeLaw).
-    double secant_opening = 0.;
-    double secant_slip    = 0.;
+  double peak_opening   = 0.;
+  double peak_slip      = 0.;
+  double cutoff_opening = 0.;
+  double cutoff_slip    = 0.;
+  double strength       = 0.;
+  double tau_max        = 0.;
+  /// Unloading follows the secant once the maximum exceeds these (see EnvelopeLaw).
+  double secant_opening = 0.;
+  double secant_slip    = 0.;
 
-    /// Compression follows the LJ curve down to dn_cap, where its slope reaches k_cap.
-    double dn_cap = 0.;
-    double k_cap  = 0.;
-    Branch at_cap;
+  /// Compression follows the LJ curve down to dn_cap, where its slope reaches k_cap.
+  double dn_cap = 0.;
+  double k_cap  = 0.;
+  Branch at_cap;
 
-    double W0 = 0.;
-
-    /**
-     * Calibrate from the rock properties. K_s is proportional to G_II, so the
-     * shear strength is an output; see shear_energy_for_strength().
-     */
-    static LennardJonesEnvelope
-    calibrate(double      tensile_strength,
-              double      mode_I_energy,
-              double      mode_II_energy,
-              double      compression_factor,
-              Calibration calibration);
-
-    /// The G_II that gives the peak shear traction tau_max (the calibration is linear in G_II).
-    static double
-    shear_energy_for_strength(double      tau_max,
-                              double      tensile_strength,
-                              double      mode_I_energy,
-                              Calibration calibration);
-
-    Branch
-    tension(const double dn) const
-    {
-      using namespace LennardJonesPotential;
-      const double    x  = dn / l;
-      const WindowEnd lo = window_end(a + x), hi = window_end(b + x);
-      return {K * (hi.w - lo.w) / D, K * (lo.f - hi.f) / (D * l), K * l * ((hi.Omega - lo.Omega) / D - W0)};
-    }
-
-    Branch
-    compression(const double dn) const
-    {
-      if (dn >= dn_cap)
-        return tension(dn);
-      const double step = dn - dn_cap;
-      return {at_cap.traction + k_cap * step,
-              k_cap,
-              at_cap.energy + at_cap.traction * step + 0.5 * k_cap * step * step};
-    }
-
-    Branch
-    shear(const double s) const
-    {
-      const LennardJonesPotential::ShearValues v = LennardJonesPotential::shear(s / l);
-      return {K_s * v.h, K_s * v.dh / l, K_s * l * v.potential};
-    }
-
-    double
-    shear_secant(const double s) const
-    {
-      return K_s * LennardJonesPotential::shear(s / l).h_over_y / l;
-    }
-
-    bool
-    breaks(const double dn_plus, const double s) const
-    {
-      const double xn = LennardJonesPotential::r_e + dn_plus / l, xs = s / l;
-      return xn * xn + xs * xs >= LennardJonesPotential::r_d * LennardJonesPotential::r_d;
-    }
-  };
+  double W0 = 0.;
 
   /**
-   * The Lennard-Jones cohesive law of Lin et al. (2021), as corrected in
-   * lj-cohesive-law.md: energy-consistent tension (Eq. 44 form), shear with
-   * the pair distance rho (Eq. 45 corrected), breakage when rho* reaches r_d.
+   * Calibrate from the rock properties. K_s is proportional to G_II, so the
+   * shear strength is an output; see shear_energy_for_strength().
    */
-  template <int dim>
-  class LennardJones : public EnvelopeLaw<dim, LennardJonesEnvelope>
+  static LennardJonesEnvelope
+  calibrate(double      tensile_strength,
+            double      mode_I_energy,
+            double      mode_II_energy,
+            double      compression_factor,
+            Calibration calibration);
+
+  /// The G_II that gives the peak shear traction tau_max (the calibration is linear in G_II).
+  static double
+  shear_energy_for_strength(double      tau_max,
+                            double      tensile_strength,
+                            double      mode_I_energy,
+                            Calibration calibration);
+
+  Branch
+  tension(const double dn) const
   {
-  public:
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    using namespace LennardJonesPotential;
+    const double    x  = dn / l;
+    const WindowEnd lo = window_end(a + x), hi = window_end(b + x);
+    return {K * (hi.w - lo.w) / D,
+            K * (lo.f - hi.f) / (D * l),
+            K * l * ((hi.Omega - lo.Omega) / D - W0)};
+  }
 
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
+  Branch
+  compression(const double dn) const
+  {
+    if (dn >= dn_cap)
+      return tension(dn);
+    const double step = dn - dn_cap;
+    return {at_cap.traction + k_cap * step,
+            k_cap,
+            at_cap.energy + at_cap.traction * step + 0.5 * k_cap * step * step};
+  }
 
-    /// Set up directly (tests, benchmarks); the prm route checks the inputs first.
-    void
-    initialize(double      tensile_strength,
-               double      mode_I_energy,
-               double      mode_II_energy,
-               double      friction_angle,
-               double      compression_factor,
-               double      stick_factor,
-               Calibration calibration);
+  Branch
+  shear(const double s) const
+  {
+    const LennardJonesPotential::ShearValues v = LennardJonesPotential::shear(s / l);
+    return {K_s * v.h, K_s * v.dh / l, K_s * l * v.potential};
+  }
 
-    const LennardJonesEnvelope &
-    curves() const
-    {
-      return this->envelope;
-    }
+  double
+  shear_secant(const double s) const
+  {
+    return K_s * LennardJonesPotential::shear(s / l).h_over_y / l;
+  }
 
-    double
-    tensile_strength() const override;
-    double
-    initial_normal_stiffness() const override;
-    double
-    peak_opening() const override;
-    double
-    cutoff_opening() const override;
-    double
-    mode_I_fracture_energy() const override;
-    double
-    mode_II_fracture_energy() const override;
-    double
-    shear_strength() const override;
-    std::vector<std::pair<std::string, double>>
-    constants() const override;
+  bool
+  breaks(const double dn_plus, const double s) const
+  {
+    const double xn = LennardJonesPotential::r_e + dn_plus / l, xs = s / l;
+    return xn * xn + xs * xs >= LennardJonesPotential::r_d * LennardJonesPotential::r_d;
+  }
+};
 
-  private:
-    double      sigma_t = 0.;
-    double      G_I     = 0.;
-    double      G_II    = 0.;
-    Calibration calibration = Calibration::exact;
-  };
+/**
+ * The Lennard-Jones cohesive law of Lin et al. (2021), as corrected in
+ * lj-cohesive-law.md: energy-consistent tension (Eq. 44 form), shear with
+ * the pair distance rho (Eq. 45 corrected), breakage when rho* reaches r_d.
+ */
+template <int dim> class LennardJones : public EnvelopeLaw<dim, LennardJonesEnvelope>
+{
+public:
+  static void
+  declare_parameters(dealii::ParameterHandler &prm);
+
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+
+  /// Set up directly (tests, benchmarks); the prm route checks the inputs first.
+  void
+  initialize(double      tensile_strength,
+             double      mode_I_energy,
+             double      mode_II_energy,
+             double      friction_angle,
+             double      compression_factor,
+             double      stick_factor,
+             Calibration calibration);
+
+  const LennardJonesEnvelope &
+  curves() const
+  {
+    return this->envelope;
+  }
+
+  double
+  tensile_strength() const override;
+  double
+  initial_normal_stiffness() const override;
+  double
+  peak_opening() const override;
+  double
+  cutoff_opening() const override;
+  double
+  mode_I_fracture_energy() const override;
+  double
+  mode_II_fracture_energy() const override;
+  double
+  shear_strength() const override;
+  std::vector<std::pair<std::string, double>>
+  constants() const override;
+
+private:
+  double      sigma_t     = 0.;
+  double      G_I         = 0.;
+  double      G_II        = 0.;
+  Calibration calibration = Calibration::exact;
+};
 } // namespace ljcz::CohesiveLaws
 
 #endif

@@ -10,32 +10,32 @@
 
 namespace ljcz::Scenes
 {
-  /**
-   * Scene "material point": drives one cohesive law along a prescribed
-   * (opening, slip) path without a mesh and writes law.csv and summary.json
-   * with the calibrated constants (outputs.md).
-   */
-  class MaterialPoint : public Scene
-  {
-  public:
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+/**
+ * Scene "material point": drives one cohesive law along a prescribed
+ * (opening, slip) path without a mesh and writes law.csv and summary.json
+ * with the calibrated constants (outputs.md).
+ */
+class MaterialPoint : public Scene
+{
+public:
+  static void
+  declare_parameters(dealii::ParameterHandler &prm);
 
-    explicit MaterialPoint(dealii::ParameterHandler &prm);
+  explicit MaterialPoint(dealii::ParameterHandler &prm);
 
-    bool
-    run() override;
+  bool
+  run() override;
 
-    /// Parse "dn,ds; dn,ds; ..." (m); throws with `entry` named when malformed.
-    static std::vector<dealii::Point<2>>
-    parse_path(const std::string &text, const std::string &entry);
+  /// Parse "dn,ds; dn,ds; ..." (m); throws with `entry` named when malformed.
+  static std::vector<dealii::Point<2>>
+  parse_path(const std::string &text, const std::string &entry);
 
-  private:
-    std::unique_ptr<CohesiveLaws::CohesiveLaw<2>> law;
-    std::vector<dealii::Point<2>>                 path;
-    unsigned int                                  substeps;
-    std::string                                   output_directory;
-  };
+private:
+  std::unique_ptr<CohesiveLaws::CohesiveLaw<2>> law;
+  std::vector<dealii::Point<2>>                 path;
+  unsigned int                                  substeps;
+  std::string                                   output_directory;
+};
 } // namespace ljcz::Scenes
 
 #endif

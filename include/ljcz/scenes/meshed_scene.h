@@ -17,79 +17,86 @@
 
 namespace ljcz::Scenes
 {
-  /// The entries every meshed scene shares (material, law, discretisation, solvers, output).
-  struct MeshedSceneParameters
-  {
-    unsigned int            dimension = 2;
-    std::string             output_directory;
-    unsigned int            output_interval = 0;
-    ElasticMaterial         material;
-    DiscretizationParameters discretization;
-    NewtonParameters        newton;
-    LinearSolverParameters  linear_solver;
-    PathFollowingParameters path_following;
+/// The entries every meshed scene shares (material, law, discretisation, solvers, output).
+struct MeshedSceneParameters
+{
+  unsigned int             dimension = 2;
+  std::string              output_directory;
+  unsigned int             output_interval = 0;
+  ElasticMaterial          material;
+  DiscretizationParameters discretization;
+  NewtonParameters         newton;
+  LinearSolverParameters   linear_solver;
+  PathFollowingParameters  path_following;
 
-    /// Declare them; the increments' defaults are the scene's.
-    static void
-    declare_parameters(dealii::ParameterHandler &prm,
-                       const std::string        &initial_increment,
-                       const std::string        &maximum_increment);
+  /// Declare them; the increments' defaults are the scene's.
+  static void
+  declare_parameters(dealii::ParameterHandler &prm,
+                     const std::string        &initial_increment,
+                     const std::string        &maximum_increment);
 
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
-  };
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+};
 
-  /// What a scene reads off a finished run to compute its figures.
-  template <int dim>
-  struct RunResults
-  {
-    const DGModel<dim> &model;
-    double              peak_force;
-    double              displacement_at_peak;
-    StateFigures        final_state;
-    double              thickness;
-    /// Per load factor, its conjugate force when the last stage's force peaked.
-    std::vector<double> forces_at_peak;
-  };
+/**
+ * Check the entries of subsection "Geometry" of a block cut by one interface: positive
+ * sizes, the interface inside the block and, when the mesh is generated with `cells_y`
+ * rows, on a mesh line (cells_y = 0: a mesh read from a file).
+ */
+void
+check_block_geometry(
+    double width, double height, double thickness, double interface_height, unsigned int cells_y);
 
-  /**
-   * Runs a meshed scene: the scene builds the mesh in model().triangulation(),
-   * then run() sets up the DG model, picks the linear-solver strategy, drives
-   * the stages and writes summary.json with the scene's figures.
-   */
-  template <int dim>
-  class MeshedRun
-  {
-  public:
-    MeshedRun(const MeshedSceneParameters &parameters, dealii::ParameterHandler &prm);
+/// What a scene reads off a finished run to compute its figures.
+template <int dim> struct RunResults
+{
+  const DGModel<dim> &model;
+  double              peak_force;
+  double              displacement_at_peak;
+  StateFigures        final_state;
+  double              thickness;
+  /// Per load factor, its conjugate force when the last stage's force peaked.
+  std::vector<double> forces_at_peak;
+};
 
-    DGModel<dim> &
-    model();
+/**
+ * Runs a meshed scene: the scene builds the mesh in model().triangulation(),
+ * then run() sets up the DG model, picks the linear-solver strategy, drives
+ * the stages and writes summary.json with the scene's figures.
+ */
+template <int dim> class MeshedRun
+{
+public:
+  MeshedRun(const MeshedSceneParameters &parameters, dealii::ParameterHandler &prm);
 
-    const CohesiveLaws::CohesiveLaw<dim> &
-    law() const;
+  DGModel<dim> &
+  model();
 
-    /// False when the run stopped early; summary.json records why either way.
-    bool
-    run(const std::string                                          &scene,
-        const ModelDescription<dim>                                &description,
-        const std::vector<LoadStage>                               &stages,
+  const CohesiveLaws::CohesiveLaw<dim> &
+  law() const;
+
+  /// False when the run stopped early; summary.json records why either way.
+  bool
+  run(const std::string                                                &scene,
+      const ModelDescription<dim>                                      &description,
+      const std::vector<LoadStage>                                     &stages,
+      const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
+
+private:
+  template <class System>
+  bool
+  drive(System                                                           &system,
+        const std::string                                                &scene,
+        const std::vector<LoadStage>                                     &stages,
         const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
 
-  private:
-    template <class System>
-    bool
-    drive(System                                                     &system,
-          const std::string                                          &scene,
-          const std::vector<LoadStage>                               &stages,
-          const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
-
-    /// Started when the scene is set up: wall_seconds count from here.
-    dealii::Timer                                         clock;
-    MeshedSceneParameters                                 parameters;
-    std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> cohesive_law;
-    std::unique_ptr<DGModel<dim>>                         dg;
-  };
+  /// Started when the scene is set up: wall_seconds count from here.
+  dealii::Timer                                         clock;
+  MeshedSceneParameters                                 parameters;
+  std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> cohesive_law;
+  std::unique_ptr<DGModel<dim>>                         dg;
+};
 } // namespace ljcz::Scenes
 
 #endif

@@ -14,286 +14,289 @@
 
 namespace ljcz
 {
-  /// An interior face seen from the cell that assembles it (cell 0) and its neighbour (cell 1).
-  template <int dim>
-  struct FaceReference
-  {
-    typename dealii::DoFHandler<dim>::active_cell_iterator cell;
-    unsigned int                                           face_no;
-    typename dealii::DoFHandler<dim>::active_cell_iterator neighbor;
-    unsigned int                                           neighbor_face_no;
-  };
+/// An interior face seen from the cell that assembles it (cell 0) and its neighbour (cell 1).
+template <int dim> struct FaceReference
+{
+  typename dealii::DoFHandler<dim>::active_cell_iterator cell;
+  unsigned int                                           face_no;
+  typename dealii::DoFHandler<dim>::active_cell_iterator neighbor;
+  unsigned int                                           neighbor_face_no;
+};
 
-  /// Integrals over the cohesive faces of this rank (per unit thickness in 2D).
-  struct InterfaceTotals
+/// Integrals over the cohesive faces of this rank (per unit thickness in 2D).
+struct InterfaceTotals
+{
+  double area                 = 0.;
+  double broken_area          = 0.;
+  double stored_energy        = 0.;
+  double dissipation_cohesive = 0.;
+  double dissipation_friction = 0.;
+};
+
+/**
+ * The cohesive faces and their quadrature-point histories. The geometry of
+ * every point is computed once: its weight and, for each face dof, the
+ * vector b such that the local jump (opening, slips) is sum_j b_j u_j, with
+ * the jump taken as u(cell 1) - u(cell 0) and the normal pointing out of cell 0.
+ * Only the dofs that have support on the face are kept (the others have a
+ * zero trace for the nodal FE_DGQ basis).
+ */
+template <int dim> class CohesiveInterface
+{
+public:
+  using History  = CohesiveLaws::History<dim>;
+  using Response = CohesiveLaws::Response<dim>;
+
+  void
+  initialize(const dealii::Mapping<dim>                           &mapping,
+             const dealii::FiniteElement<dim>                     &fe,
+             const dealii::Quadrature<dim - 1>                    &quadrature,
+             const std::vector<FaceReference<dim>>                &faces,
+             std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law);
+
+  unsigned int
+  n_faces() const
   {
-    double area                 = 0.;
-    double broken_area          = 0.;
-    double stored_energy        = 0.;
-    double dissipation_cohesive = 0.;
-    double dissipation_friction = 0.;
-    double normal_force         = 0.;
-    double shear_force          = 0.;
-  };
+    return face_dofs.size();
+  }
+
+  unsigned int
+  n_points() const
+  {
+    return weights.size();
+  }
+
+  unsigned int
+  points_per_face() const
+  {
+    return n_q;
+  }
+
+  const std::vector<dealii::types::global_dof_index> &
+  dofs_of_face(const unsigned int face) const
+  {
+    return face_dofs[face];
+  }
 
   /**
-   * The cohesive faces and their quadrature-point histories. The geometry of
-   * every point is computed once: its weight and, for each face dof, the
-   * vector b such that the local jump (opening, slips) is sum_j b_j u_j, with
-   * the jump taken as u(cell 1) - u(cell 0) and the normal pointing out of cell 0.
-   * Only the dofs that have support on the face are kept (the others have a
-   * zero trace for the nodal FE_DGQ basis).
+   * Evaluate the law at every point with the dof values given by
+   * `value(global index)`, writing trial histories. For each face
+   * `sink(face, local_residual, local_tangent)` receives its contribution
+   * (the tangent only when `with_tangent`), ordered as dofs_of_face(face).
    */
-  template <int dim>
-  class CohesiveInterface
-  {
-  public:
-    using History  = CohesiveLaws::History<dim>;
-    using Response = CohesiveLaws::Response<dim>;
-
-    void
-    initialize(const dealii::Mapping<dim>                 &mapping,
-               const dealii::FiniteElement<dim>           &fe,
-               const dealii::Quadrature<dim - 1>          &quadrature,
-               const std::vector<FaceReference<dim>>      &faces,
-               std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law);
-
-    unsigned int
-    n_faces() const
-    {
-      return face_dofs.size();
-    }
-
-    unsigned int
-    n_points() const
-    {
-      return weights.size();
-    }
-
-    unsigned int
-    points_per_face() const
-    {
-      return n_q;
-    }
-
-    const std::vector<dealii::types::global_dof_index> &
-    dofs_of_face(const unsigned int face) const
-    {
-      return face_dofs[face];
-    }
-
-    /**
-     * Evaluate the law at every point with the dof values given by
-     * `value(global index)`, writing trial histories. For each face
-     * `sink(face, local_residual, local_tangent)` receives its contribution
-     * (the tangent only when `with_tangent`), ordered as dofs_of_face(face).
-     */
-    template <class DofValue, class Sink>
-    void
-    evaluate(const DofValue &value, bool with_tangent, Sink &&sink);
-
-    /// The trial state becomes the committed one (after a converged step).
-    void
-    commit();
-
-    /// Forget the trial state (a step that failed and is retried smaller).
-    void
-    reset_trial();
-
-    /**
-     * Replace the normal tangent of points opening in softening by their secant
-     * T_n / dn. The residual is unchanged, so Newton converges to the same state,
-     * linearly but robustly: the consistent tangent is negative there, and where
-     * points around a localising crack alternate between softening and secant
-     * unloading, full Newton can cycle.
-     */
-    void
-    use_secant_softening(bool secant)
-    {
-      secant_softening = secant;
-    }
-
-    /// Did the last evaluated state open or slip any intact point beyond its history, or
-    /// slide any point in friction (over all ranks)? False for elastic unloading.
-    bool
-    advances(MPI_Comm communicator) const;
-
-    /// The integral of traction . jump at the last evaluation, over all ranks: the work
-    /// the cohesive forces do on the current displacement, u . f_cohesive.
-    double
-    traction_work(MPI_Comm communicator) const;
-
-    /// Integrals at the last evaluated (trial) state, summed over all ranks.
-    InterfaceTotals
-    totals(MPI_Comm communicator) const;
-
-    /// Number this rank's points from `offset` on (points of all ranks, rank by rank).
-    void
-    set_first_global_point(unsigned int offset);
-
-    unsigned int
-    first_global_point() const
-    {
-      return global_offset;
-    }
-
-    /// The intact point that has opened (`slip` false) or slipped (`slip` true) most at
-    /// the last evaluated state, over all ranks: its global number and the local
-    /// direction of that jump (unit; invalid_unsigned_int if no point is intact).
-    std::pair<unsigned int, dealii::Tensor<1, dim>>
-    largest_jump(bool slip, MPI_Comm communicator) const;
-
-    /// The jump of global point `point` along the local `direction`, on every rank.
-    double
-    jump_along(unsigned int point, const dealii::Tensor<1, dim> &direction, MPI_Comm communicator) const;
-
-    /// Per-point data of the last evaluated state, for output.
-    const std::vector<dealii::Point<dim>> &
-    point_locations() const
-    {
-      return locations;
-    }
-    const std::vector<dealii::Tensor<1, dim>> &
-    point_jumps() const
-    {
-      return jumps;
-    }
-    const std::vector<dealii::Tensor<1, dim>> &
-    point_tractions() const
-    {
-      return tractions;
-    }
-    /// d traction / d jump at each point, local frame (at the last evaluation with tangent).
-    const std::vector<dealii::Tensor<2, dim>> &
-    point_tangents() const
-    {
-      return tangents;
-    }
-    const std::vector<double> &
-    point_damage() const
-    {
-      return damage;
-    }
-    const std::vector<History> &
-    trial_histories() const
-    {
-      return trial;
-    }
-    const std::vector<double> &
-    point_weights() const
-    {
-      return weights;
-    }
-
-    /// Active cell indices of the two cells of each face.
-    const std::array<unsigned int, 2> &
-    cells_of_face(const unsigned int face) const
-    {
-      return face_cells[face];
-    }
-
-    /// Vertices of each face, for the interface output.
-    const std::vector<std::vector<dealii::Point<dim>>> &
-    face_vertices() const
-    {
-      return vertices;
-    }
-
-    /// b of face dof `dof` at point q of `face`: its contribution per unit value to the local jump.
-    const dealii::Tensor<1, dim> &
-    jump_basis(unsigned int face, unsigned int q, unsigned int dof) const
-    {
-      return basis[(face * n_q + q) * n_fd + dof];
-    }
-
-    unsigned int
-    dofs_per_face() const
-    {
-      return n_fd;
-    }
-
-  private:
-    std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law;
-
-    bool         secant_softening = false;
-    unsigned int n_q           = 0;
-    unsigned int n_fd          = 0;
-    unsigned int global_offset = 0;
-
-    std::vector<std::vector<dealii::types::global_dof_index>> face_dofs;
-    std::vector<std::vector<dealii::Point<dim>>>              vertices;
-    std::vector<std::array<unsigned int, 2>>                  face_cells;
-    std::vector<dealii::Tensor<1, dim>>                       basis;
-
-    std::vector<double>                 weights;
-    std::vector<dealii::Point<dim>>     locations;
-    std::vector<History>                committed;
-    std::vector<History>                trial;
-    std::vector<double>                 stored;
-    std::vector<double>                 damage;
-    std::vector<dealii::Tensor<1, dim>> jumps;
-    std::vector<dealii::Tensor<1, dim>> tractions;
-    std::vector<dealii::Tensor<2, dim>> tangents;
-
-    // Scratch of the face loop.
-    std::vector<double>    local_values;
-    dealii::Vector<double> local_residual;
-    dealii::FullMatrix<double> local_tangent;
-  };
-
-
-  template <int dim>
   template <class DofValue, class Sink>
   void
-  CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent, Sink &&sink)
+  evaluate(const DofValue &value, bool with_tangent, Sink &&sink);
+
+  /// The trial state becomes the committed one (after a converged step).
+  void
+  commit();
+
+  /// Forget the trial state (a step that failed and is retried smaller).
+  void
+  reset_trial();
+
+  /**
+   * Replace the normal tangent of points opening in softening by their secant
+   * T_n / dn. The residual is unchanged, so Newton converges to the same state,
+   * linearly but robustly: the consistent tangent is negative there, and where
+   * points around a localising crack alternate between softening and secant
+   * unloading, full Newton can cycle.
+   */
+  void
+  use_secant_softening(bool secant)
   {
-    Response response;
-    for (unsigned int face = 0; face < face_dofs.size(); ++face)
-      {
-        const auto &dofs = face_dofs[face];
-        for (unsigned int j = 0; j < n_fd; ++j)
-          local_values[j] = value(dofs[j]);
-        local_residual = 0.;
-        if (with_tangent)
-          local_tangent = 0.;
-
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const unsigned int             point = face * n_q + q;
-            const dealii::Tensor<1, dim> *b     = &basis[point * n_fd];
-            dealii::Tensor<1, dim>         jump;
-            for (unsigned int j = 0; j < n_fd; ++j)
-              jump += local_values[j] * b[j];
-
-            law->evaluate(jump, committed[point], trial[point], response);
-            jumps[point]     = jump;
-            tractions[point] = response.traction;
-            stored[point]    = response.stored_energy;
-            damage[point]    = response.damage;
-
-            if (secant_softening && !trial[point].broken &&
-                jump[0] > law->peak_opening() && jump[0] >= committed[point].max_opening)
-              {
-                for (unsigned int d = 0; d < dim; ++d)
-                  response.tangent[0][d] = 0.;
-                response.tangent[0][0] = response.traction[0] / jump[0];
-              }
-            const double w = weights[point];
-            if (with_tangent)
-              tangents[point] = response.tangent;
-            for (unsigned int i = 0; i < n_fd; ++i)
-              local_residual[i] += w * (response.traction * b[i]);
-            if (with_tangent)
-              for (unsigned int j = 0; j < n_fd; ++j)
-                {
-                  const dealii::Tensor<1, dim> column = w * (response.tangent * b[j]);
-                  for (unsigned int i = 0; i < n_fd; ++i)
-                    local_tangent(i, j) += b[i] * column;
-                }
-          }
-        sink(face, local_residual, local_tangent);
-      }
+    secant_softening = secant;
   }
+
+  /// Did the last evaluated state open or slip any intact point beyond its history, or
+  /// slide any point in friction (over all ranks)? False for elastic unloading.
+  bool
+  advances(MPI_Comm communicator) const;
+
+  /// The integral of traction . jump at the last evaluation, over all ranks: the work
+  /// the cohesive forces do on the current displacement, u . f_cohesive.
+  double
+  traction_work(MPI_Comm communicator) const;
+
+  /// Cohesive dissipation per unit area (J/m^2) at the point(s) nearest to `location`
+  /// over all ranks (averaged where Lobatto points of neighbouring faces coincide): the
+  /// paper's "spring" there.
+  double
+  dissipation_nearest(const dealii::Point<dim> &location, MPI_Comm communicator) const;
+
+  /// Integrals at the last evaluated (trial) state, summed over all ranks.
+  InterfaceTotals
+  totals(MPI_Comm communicator) const;
+
+  /// Number this rank's points from `offset` on (points of all ranks, rank by rank).
+  void
+  set_first_global_point(unsigned int offset);
+
+  unsigned int
+  first_global_point() const
+  {
+    return global_offset;
+  }
+
+  /// The intact point that has opened (`slip` false) or slipped (`slip` true) most at
+  /// the last evaluated state, over all ranks: its global number and the local
+  /// direction of that jump (unit; invalid_unsigned_int if no point is intact).
+  std::pair<unsigned int, dealii::Tensor<1, dim>>
+  largest_jump(bool slip, MPI_Comm communicator) const;
+
+  /// The jump of global point `point` along the local `direction`, on every rank.
+  double
+  jump_along(unsigned int                  point,
+             const dealii::Tensor<1, dim> &direction,
+             MPI_Comm                      communicator) const;
+
+  /// Per-point data of the last evaluated state, for output.
+  const std::vector<dealii::Point<dim>> &
+  point_locations() const
+  {
+    return locations;
+  }
+  const std::vector<dealii::Tensor<1, dim>> &
+  point_jumps() const
+  {
+    return jumps;
+  }
+  const std::vector<dealii::Tensor<1, dim>> &
+  point_tractions() const
+  {
+    return tractions;
+  }
+  /// d traction / d jump at each point, local frame (at the last evaluation with tangent).
+  const std::vector<dealii::Tensor<2, dim>> &
+  point_tangents() const
+  {
+    return tangents;
+  }
+  const std::vector<double> &
+  point_damage() const
+  {
+    return damage;
+  }
+  const std::vector<History> &
+  trial_histories() const
+  {
+    return trial;
+  }
+  const std::vector<double> &
+  point_weights() const
+  {
+    return weights;
+  }
+
+  /// Active cell indices of the two cells of each face.
+  const std::array<unsigned int, 2> &
+  cells_of_face(const unsigned int face) const
+  {
+    return face_cells[face];
+  }
+
+  /// Vertices of each face, for the interface output.
+  const std::vector<std::vector<dealii::Point<dim>>> &
+  face_vertices() const
+  {
+    return vertices;
+  }
+
+  /// b of face dof `dof` at point q of `face`: its contribution per unit value to the local jump.
+  const dealii::Tensor<1, dim> &
+  jump_basis(unsigned int face, unsigned int q, unsigned int dof) const
+  {
+    return basis[(face * n_q + q) * n_fd + dof];
+  }
+
+  unsigned int
+  dofs_per_face() const
+  {
+    return n_fd;
+  }
+
+private:
+  std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law;
+
+  bool         secant_softening = false;
+  unsigned int n_q              = 0;
+  unsigned int n_fd             = 0;
+  unsigned int global_offset    = 0;
+
+  std::vector<std::vector<dealii::types::global_dof_index>> face_dofs;
+  std::vector<std::vector<dealii::Point<dim>>>              vertices;
+  std::vector<std::array<unsigned int, 2>>                  face_cells;
+  std::vector<dealii::Tensor<1, dim>>                       basis;
+
+  std::vector<double>                 weights;
+  std::vector<dealii::Point<dim>>     locations;
+  std::vector<History>                committed;
+  std::vector<History>                trial;
+  std::vector<double>                 stored;
+  std::vector<double>                 damage;
+  std::vector<dealii::Tensor<1, dim>> jumps;
+  std::vector<dealii::Tensor<1, dim>> tractions;
+  std::vector<dealii::Tensor<2, dim>> tangents;
+
+  // Scratch of the face loop.
+  std::vector<double>        local_values;
+  dealii::Vector<double>     local_residual;
+  dealii::FullMatrix<double> local_tangent;
+};
+
+template <int dim>
+template <class DofValue, class Sink>
+void
+CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent, Sink &&sink)
+{
+  Response response;
+  for (unsigned int face = 0; face < face_dofs.size(); ++face)
+    {
+      const auto &dofs = face_dofs[face];
+      for (unsigned int j = 0; j < n_fd; ++j)
+        local_values[j] = value(dofs[j]);
+      local_residual = 0.;
+      if (with_tangent)
+        local_tangent = 0.;
+
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          const unsigned int            point = face * n_q + q;
+          const dealii::Tensor<1, dim> *b     = &basis[point * n_fd];
+          dealii::Tensor<1, dim>        jump;
+          for (unsigned int j = 0; j < n_fd; ++j)
+            jump += local_values[j] * b[j];
+
+          law->evaluate(jump, committed[point], trial[point], response);
+          jumps[point]     = jump;
+          tractions[point] = response.traction;
+          stored[point]    = response.stored_energy;
+          damage[point]    = response.damage;
+
+          if (secant_softening && !trial[point].broken && jump[0] > law->peak_opening() &&
+              jump[0] >= committed[point].max_opening)
+            {
+              for (unsigned int d = 0; d < dim; ++d)
+                response.tangent[0][d] = 0.;
+              response.tangent[0][0] = response.traction[0] / jump[0];
+            }
+          const double w = weights[point];
+          if (with_tangent)
+            tangents[point] = response.tangent;
+          for (unsigned int i = 0; i < n_fd; ++i)
+            local_residual[i] += w * (response.traction * b[i]);
+          if (with_tangent)
+            for (unsigned int j = 0; j < n_fd; ++j)
+              {
+                const dealii::Tensor<1, dim> column = w * (response.tangent * b[j]);
+                for (unsigned int i = 0; i < n_fd; ++i)
+                  local_tangent(i, j) += b[i] * column;
+              }
+        }
+      sink(face, local_residual, local_tangent);
+    }
+}
 } // namespace ljcz
 
 #endif

@@ -20,159 +20,158 @@
 
 namespace ljcz
 {
-  /// Entries of subsection "Discretization".
-  struct DiscretizationParameters
-  {
-    unsigned int degree  = 1;
-    double       penalty = 10.;
-    bool         lobatto = true;
+/// Entries of subsection "Discretization".
+struct DiscretizationParameters
+{
+  unsigned int degree  = 1;
+  double       penalty = 10.;
+  bool         lobatto = true;
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
+  static void
+  declare_parameters(dealii::ParameterHandler &prm);
 
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
-  };
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+};
 
-  /// One strongly prescribed dof: u_i = load_factor[load] * value.
-  struct ConstrainedDof
-  {
-    dealii::types::global_dof_index index;
-    unsigned int                    load;
-    double                          value;
-  };
+/// One strongly prescribed dof: u_i = load_factor[load] * value.
+struct ConstrainedDof
+{
+  dealii::types::global_dof_index index;
+  unsigned int                    load;
+  double                          value;
+};
 
-  /**
-   * Discontinuous Galerkin displacements on a distributed mesh: FESystem of
-   * FE_DGQ(p), linear-elastic cells, bonded interior faces by the symmetric
-   * interior penalty method, cohesive faces handed to a CohesiveInterface.
-   *
-   * Everything but the cohesive faces is linear; it is assembled once into
-   * the bulk matrix (without boundary conditions). Dirichlet data is applied
-   * strongly on the dofs whose support points lie on the boundary part (for
-   * the nodal DG basis these alone carry the trace), scaled by load factors.
-   */
-  template <int dim>
-  class DGModel
-  {
-  public:
-    using VectorType = dealii::TrilinosWrappers::MPI::Vector;
-    using MatrixType = dealii::TrilinosWrappers::SparseMatrix;
+/**
+ * Discontinuous Galerkin displacements on a distributed mesh: FESystem of
+ * FE_DGQ(p), linear-elastic cells, bonded interior faces by the symmetric
+ * interior penalty method, cohesive faces handed to a CohesiveInterface.
+ *
+ * Everything but the cohesive faces is linear; it is assembled once into
+ * the bulk matrix (without boundary conditions). Dirichlet data is applied
+ * strongly on the dofs whose support points lie on the boundary part (for
+ * the nodal DG basis these alone carry the trace), scaled by load factors.
+ */
+template <int dim> class DGModel
+{
+public:
+  using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+  using MatrixType = dealii::TrilinosWrappers::SparseMatrix;
 
-    DGModel(MPI_Comm                                               communicator,
-            const ElasticMaterial                                 &material,
-            std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>>  law,
-            const DiscretizationParameters                        &parameters);
+  DGModel(MPI_Comm                                              communicator,
+          const ElasticMaterial                                &material,
+          std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law,
+          const DiscretizationParameters                       &parameters);
 
-    /// The scene builds its mesh here before calling setup().
-    dealii::parallel::distributed::Triangulation<dim> &
-    triangulation();
+  /// The scene builds its mesh here before calling setup().
+  dealii::parallel::distributed::Triangulation<dim> &
+  triangulation();
 
-    /// Distribute dofs, find the faces, assemble the bulk matrix and load vectors.
-    void
-    setup(const ModelDescription<dim> &description);
+  /// Distribute dofs, find the faces, assemble the bulk matrix and load vectors.
+  void
+  setup(const ModelDescription<dim> &description);
 
-    MPI_Comm
-    communicator() const;
+  MPI_Comm
+  communicator() const;
 
-    const dealii::DoFHandler<dim> &
-    dof_handler() const;
+  const dealii::DoFHandler<dim> &
+  dof_handler() const;
 
-    const dealii::FESystem<dim> &
-    finite_element() const;
+  const dealii::FESystem<dim> &
+  finite_element() const;
 
-    const dealii::Mapping<dim> &
-    mapping() const;
+  const dealii::Mapping<dim> &
+  mapping() const;
 
-    const dealii::IndexSet &
-    locally_owned_dofs() const;
+  const dealii::IndexSet &
+  locally_owned_dofs() const;
 
-    const dealii::IndexSet &
-    locally_relevant_dofs() const;
+  const dealii::IndexSet &
+  locally_relevant_dofs() const;
 
-    const ElasticMaterial &
-    material() const;
+  const ElasticMaterial &
+  material() const;
 
-    const CohesiveLaws::CohesiveLaw<dim> &
-    cohesive_law() const;
+  const CohesiveLaws::CohesiveLaw<dim> &
+  cohesive_law() const;
 
-    const ModelDescription<dim> &
-    description() const;
+  const ModelDescription<dim> &
+  description() const;
 
-    /// Cells, bonded faces: the constant part of the tangent, no boundary conditions.
-    const MatrixType &
-    bulk_matrix() const;
+  /// Cells, bonded faces: the constant part of the tangent, no boundary conditions.
+  const MatrixType &
+  bulk_matrix() const;
 
-    /// Locally owned prescribed dofs.
-    const std::vector<ConstrainedDof> &
-    constrained_dofs() const;
+  /// Locally owned prescribed dofs.
+  const std::vector<ConstrainedDof> &
+  constrained_dofs() const;
 
-    /// Prescribed values per unit load factor `load` (zero elsewhere).
-    const VectorType &
-    lift(unsigned int load) const;
+  /// Prescribed values per unit load factor `load` (zero elsewhere).
+  const VectorType &
+  lift(unsigned int load) const;
 
-    /// External force vector per unit load factor `load` (boundary tractions).
-    const VectorType &
-    traction_load(unsigned int load) const;
+  /// External force vector per unit load factor `load` (boundary tractions).
+  const VectorType &
+  traction_load(unsigned int load) const;
 
-    /// The area a traction load acts on (its |traction| per unit load integrated), m^2 per
-    /// unit thickness in 2D; 1 for displacement loads.
-    double
-    traction_area(unsigned int load) const;
+  /// The area a traction load acts on (its |traction| per unit load integrated), m^2 per
+  /// unit thickness in 2D; 1 for displacement loads.
+  double
+  traction_area(unsigned int load) const;
 
-    /// True if load `load` is a prescribed displacement (false: a traction).
-    bool
-    is_displacement_load(unsigned int load) const;
+  /// True if load `load` is a prescribed displacement (false: a traction).
+  bool
+  is_displacement_load(unsigned int load) const;
 
-    CohesiveInterface<dim> &
-    interface();
+  CohesiveInterface<dim> &
+  interface();
 
-    const CohesiveInterface<dim> &
-    interface() const;
+  const CohesiveInterface<dim> &
+  interface() const;
 
-    unsigned int
-    n_bonded_faces() const;
+  unsigned int
+  n_bonded_faces() const;
 
-    /// A vector with the owned dofs' layout; with ghosts when `ghosted`.
-    void
-    initialize_vector(VectorType &vector, bool ghosted = false) const;
+  /// A vector with the owned dofs' layout; with ghosts when `ghosted`.
+  void
+  initialize_vector(VectorType &vector, bool ghosted = false) const;
 
-  private:
-    void
-    distribute_dofs();
-    void
-    find_faces();
-    void
-    assemble_bulk_matrix();
-    void
-    locate_constrained_dofs();
-    void
-    assemble_traction_loads();
+private:
+  void
+  distribute_dofs();
+  void
+  find_faces();
+  void
+  assemble_bulk_matrix();
+  void
+  locate_constrained_dofs();
+  void
+  assemble_traction_loads();
 
-    MPI_Comm                                              mpi_communicator;
-    ElasticMaterial                                       elastic;
-    std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law;
-    DiscretizationParameters                              parameters;
-    ModelDescription<dim>                                 model;
+  MPI_Comm                                              mpi_communicator;
+  ElasticMaterial                                       elastic;
+  std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law;
+  DiscretizationParameters                              parameters;
+  ModelDescription<dim>                                 model;
 
-    dealii::parallel::distributed::Triangulation<dim> mesh;
-    dealii::FESystem<dim>                             fe;
-    dealii::MappingQ<dim>                             mapping_q;
-    dealii::DoFHandler<dim>                           dofs;
-    dealii::IndexSet                                  owned;
-    dealii::IndexSet                                  relevant;
+  dealii::parallel::distributed::Triangulation<dim> mesh;
+  dealii::FESystem<dim>                             fe;
+  dealii::MappingQ<dim>                             mapping_q;
+  dealii::DoFHandler<dim>                           dofs;
+  dealii::IndexSet                                  owned;
+  dealii::IndexSet                                  relevant;
 
-    std::vector<FaceReference<dim>> cohesive_faces;
-    std::vector<FaceReference<dim>> bonded_faces;
-    CohesiveInterface<dim>          cohesive;
+  std::vector<FaceReference<dim>> cohesive_faces;
+  std::vector<FaceReference<dim>> bonded_faces;
+  CohesiveInterface<dim>          cohesive;
 
-    MatrixType                  bulk;
-    std::vector<ConstrainedDof> constrained;
-    std::vector<VectorType>     lifts;
-    std::vector<VectorType>     tractions;
-    std::vector<double>         loaded_areas;
-    std::vector<bool>           displacement_load;
-  };
+  MatrixType                  bulk;
+  std::vector<ConstrainedDof> constrained;
+  std::vector<VectorType>     lifts;
+  std::vector<VectorType>     tractions;
+  std::vector<double>         loaded_areas;
+  std::vector<bool>           displacement_load;
+};
 } // namespace ljcz
 
 #endif

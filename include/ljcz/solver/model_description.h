@@ -12,57 +12,54 @@
 
 namespace ljcz
 {
-  /**
-   * A prescribed displacement, applied strongly to the DG dofs whose support
-   * points lie on a boundary part (or at given points), scaled by one load factor.
-   */
-  template <int dim>
-  struct DirichletCondition
-  {
-    /// The boundary part; ignored when `points` is not empty.
-    dealii::types::boundary_id boundary_id = dealii::numbers::invalid_boundary_id;
-    /// Constrain the dofs located at these points instead (e.g. corners).
-    std::vector<dealii::Point<dim>> points;
-    /// Which displacement components are prescribed.
-    std::array<bool, dim> components{};
-    /// Displacement per unit load factor, m.
-    dealii::Tensor<1, dim> displacement;
-    /// Index of the load factor that scales it.
-    unsigned int load = 0;
-  };
+/**
+ * A prescribed displacement, applied strongly to the DG dofs whose support
+ * points lie on a boundary part (or at given points), scaled by one load factor.
+ */
+template <int dim> struct DirichletCondition
+{
+  /// The boundary part; ignored when `points` is not empty.
+  dealii::types::boundary_id boundary_id = dealii::numbers::invalid_boundary_id;
+  /// Constrain the dofs located at these points instead (e.g. corners).
+  std::vector<dealii::Point<dim>> points;
+  /// Which displacement components are prescribed.
+  std::array<bool, dim> components{};
+  /// Displacement per unit load factor, m.
+  dealii::Tensor<1, dim> displacement;
+  /// Index of the load factor that scales it.
+  unsigned int load = 0;
+};
 
-  /// A traction on a boundary part, scaled by one load factor.
-  template <int dim>
-  struct TractionCondition
-  {
-    dealii::types::boundary_id boundary_id = dealii::numbers::invalid_boundary_id;
-    /// Traction per unit load factor, Pa.
-    dealii::Tensor<1, dim> traction;
-    unsigned int           load = 0;
-  };
+/// A traction on a boundary part, scaled by one load factor.
+template <int dim> struct TractionCondition
+{
+  dealii::types::boundary_id boundary_id = dealii::numbers::invalid_boundary_id;
+  /// Traction per unit load factor, Pa.
+  dealii::Tensor<1, dim> traction;
+  unsigned int           load = 0;
+};
 
-  /**
-   * What a scene hands to the solver besides the mesh: which interior faces
-   * are cohesive (all others are bonded), the boundary conditions and the
-   * number of independent load factors (one per loading stage).
-   */
-  template <int dim>
-  struct ModelDescription
-  {
-    using CellIterator = typename dealii::Triangulation<dim>::active_cell_iterator;
+/**
+ * What a scene hands to the solver besides the mesh: which interior faces
+ * are cohesive (all others are bonded), the boundary conditions and the
+ * number of independent load factors (one per loading stage).
+ */
+template <int dim> struct ModelDescription
+{
+  using CellIterator = typename dealii::Triangulation<dim>::active_cell_iterator;
 
-    /// True for an interior face that carries the cohesive law.
-    std::function<bool(const CellIterator &cell, unsigned int face_no)> is_cohesive;
+  /// True for an interior face that carries the cohesive law.
+  std::function<bool(const CellIterator &cell, unsigned int face_no)> is_cohesive;
 
-    std::vector<DirichletCondition<dim>> dirichlet;
-    std::vector<TractionCondition<dim>>  tractions;
-    unsigned int                         n_loads = 1;
-    /// Names of the load factors, for the history columns (e.g. "normal", "shear").
-    std::vector<std::string> load_names;
+  std::vector<DirichletCondition<dim>> dirichlet;
+  std::vector<TractionCondition<dim>>  tractions;
+  unsigned int                         n_loads = 1;
+  /// Names of the load factors, for the history columns (e.g. "normal", "shear").
+  std::vector<std::string> load_names;
 
-    /// Out-of-plane thickness in 2D (m); reported forces and energies are per this thickness.
-    double thickness = 1.;
-  };
+  /// Out-of-plane thickness in 2D (m); reported forces and energies are per this thickness.
+  double thickness = 1.;
+};
 } // namespace ljcz
 
 #endif

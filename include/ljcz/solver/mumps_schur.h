@@ -8,59 +8,59 @@
 
 namespace ljcz
 {
+/**
+ * MUMPS's Schur complement (ICNTL(19)): one factorisation of a sparse matrix
+ * whose last eliminated variables are a chosen set s gives the dense
+ * S = A_ss - A_si A_ii^-1 A_is at about the cost of factorising A_ii, far
+ * cheaper than one solve per Schur variable. Matrix and Schur complement are
+ * centralised on rank 0; the factorisation runs on every rank of the
+ * communicator. All calls are collective.
+ */
+class MumpsSchur
+{
+public:
+  explicit MumpsSchur(MPI_Comm communicator);
+  ~MumpsSchur();
+
+  MumpsSchur(const MumpsSchur &) = delete;
+  MumpsSchur &
+  operator=(const MumpsSchur &) = delete;
+
   /**
-   * MUMPS's Schur complement (ICNTL(19)): one factorisation of a sparse matrix
-   * whose last eliminated variables are a chosen set s gives the dense
-   * S = A_ss - A_si A_ii^-1 A_is at about the cost of factorising A_ii, far
-   * cheaper than one solve per Schur variable. Matrix and Schur complement are
-   * centralised on rank 0; the factorisation runs on every rank of the
-   * communicator. All calls are collective.
+   * Factorise the n x n matrix given on rank 0 as 0-based (row, column, value)
+   * triplets (duplicates are summed) with the Schur variables `schur` (0-based).
+   * Returns on rank 0 the Schur complement, row-major, size schur.size()^2.
    */
-  class MumpsSchur
-  {
-  public:
-    explicit MumpsSchur(MPI_Comm communicator);
-    ~MumpsSchur();
+  std::vector<double>
+  factorize(unsigned int               n,
+            const std::vector<int>    &rows,
+            const std::vector<int>    &columns,
+            const std::vector<double> &values,
+            const std::vector<int>    &schur);
 
-    MumpsSchur(const MumpsSchur &) = delete;
-    MumpsSchur &
-    operator=(const MumpsSchur &) = delete;
+  /// Solve A_ii x_i = b_i with the Schur variables held at zero; rhs of size n on rank 0, in place.
+  void
+  solve_interior(std::vector<double> &rhs);
 
-    /**
-     * Factorise the n x n matrix given on rank 0 as 0-based (row, column, value)
-     * triplets (duplicates are summed) with the Schur variables `schur` (0-based).
-     * Returns on rank 0 the Schur complement, row-major, size schur.size()^2.
-     */
-    std::vector<double>
-    factorize(unsigned int                     n,
-              const std::vector<int>          &rows,
-              const std::vector<int>          &columns,
-              const std::vector<double>       &values,
-              const std::vector<int>          &schur);
+private:
+  struct Data;
+  void
+  run(int job);
 
-    /// Solve A_ii x_i = b_i with the Schur variables held at zero; rhs of size n on rank 0, in place.
-    void
-    solve_interior(std::vector<double> &rhs);
+  /// Start a MUMPS instance: symmetry 1 = positive definite, 0 = general.
+  void
+  initialize(int symmetry);
 
-  private:
-    struct Data;
-    void
-    run(int job);
+  std::vector<double>
+  factorize_once(unsigned int               n,
+                 const std::vector<int>    &rows,
+                 const std::vector<int>    &columns,
+                 const std::vector<double> &values,
+                 const std::vector<int>    &schur);
 
-    /// Start a MUMPS instance: symmetry 1 = positive definite, 0 = general.
-    void
-    initialize(int symmetry);
-
-    std::vector<double>
-    factorize_once(unsigned int               n,
-                   const std::vector<int>    &rows,
-                   const std::vector<int>    &columns,
-                   const std::vector<double> &values,
-                   const std::vector<int>    &schur);
-
-    MPI_Comm              communicator;
-    std::unique_ptr<Data> data;
-  };
+  MPI_Comm              communicator;
+  std::unique_ptr<Data> data;
+};
 } // namespace ljcz
 
 #endif

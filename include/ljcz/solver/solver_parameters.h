@@ -7,59 +7,59 @@
 
 namespace ljcz
 {
-  /// Entries of subsection "Nonlinear solver".
-  struct NewtonParameters
-  {
-    unsigned int max_iterations     = 12;
-    double       residual_tolerance = 1e-8;
-    unsigned int line_search_steps  = 4;
-    bool         verbose            = false;
+/// Entries of subsection "Nonlinear solver".
+struct NewtonParameters
+{
+  unsigned int max_iterations     = 12;
+  double       residual_tolerance = 1e-8;
+  unsigned int line_search_steps  = 4;
+  bool         verbose            = false;
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
-  };
+  static void
+  declare_parameters(dealii::ParameterHandler &prm);
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+};
 
-  /// Entries of subsection "Linear solver".
-  struct LinearSolverParameters
-  {
-    /// automatic | sparse direct | condensed
-    std::string strategy = "automatic";
-    /// The Amesos package of the sparse direct solve.
-    std::string direct_solver = "Amesos_Mumps";
+/// Entries of subsection "Linear solver".
+struct LinearSolverParameters
+{
+  /// automatic | sparse direct | condensed
+  std::string strategy = "automatic";
+  /// The Amesos package of the sparse direct solve.
+  std::string direct_solver = "Amesos_Mumps";
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm);
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
-  };
+  static void
+  declare_parameters(dealii::ParameterHandler &prm);
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+};
 
-  /// Entries of subsection "Path following".
-  struct PathFollowingParameters
-  {
-    /// displacement | opening | dissipation | automatic
-    std::string  control           = "displacement";
-    double       initial_increment = 1e-6;
-    double       minimum_increment = 1e-12;
-    double       maximum_increment = 1e-4;
-    unsigned int maximum_steps     = 2000;
-    unsigned int maximum_cutbacks  = 12;
-    unsigned int target_iterations = 4;
-    double       peak_resolution   = 0.01;
-    double       initial_dissipation_increment = 0.005;
-    double       maximum_dissipation_increment = 0.03;
-    double       stop_force_fraction           = 0.;
-    double       energy_tolerance              = 0.05;
-    double       loading_velocity  = 1e-8;
+/// Entries of subsection "Path following".
+struct PathFollowingParameters
+{
+  /// displacement | opening | dissipation | automatic
+  std::string  control                       = "displacement";
+  double       initial_increment             = 1e-6;
+  double       minimum_increment             = 1e-12;
+  double       maximum_increment             = 1e-4;
+  unsigned int maximum_steps                 = 2000;
+  unsigned int maximum_cutbacks              = 12;
+  unsigned int target_iterations             = 4;
+  double       peak_resolution               = 0.01;
+  double       initial_dissipation_increment = 0.005;
+  double       maximum_dissipation_increment = 0.03;
+  double       stop_force_fraction           = 0.;
+  double       energy_tolerance              = 0.05;
+  double       loading_velocity              = 1e-8;
 
-    static void
-    declare_parameters(dealii::ParameterHandler &prm,
-                       const std::string        &initial_increment,
-                       const std::string        &maximum_increment);
-    void
-    parse_parameters(dealii::ParameterHandler &prm);
-  };
+  static void
+  declare_parameters(dealii::ParameterHandler &prm,
+                     const std::string        &initial_increment,
+                     const std::string        &maximum_increment);
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+};
 } // namespace ljcz
 
 #endif

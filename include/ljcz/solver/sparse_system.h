@@ -12,106 +12,107 @@
 
 namespace ljcz
 {
-  /**
-   * The equilibrium equations on every dof, R(x, lambda) = f_int(u) - sum_k lambda_k f_k,
-   * with u = x + sum_k lambda_k g_k: x carries the free dofs (zero where prescribed),
-   * g_k the prescribed values per unit load factor. The tangent is the bulk
-   * matrix plus the cohesive faces, rows of prescribed dofs replaced by the
-   * identity, factorised by a sparse direct solver (Amesos, serial or MPI).
-   * This is the strategy for any number of cohesive faces.
-   */
-  template <int dim>
-  class SparseSystem
-  {
-  public:
-    using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+/**
+ * The equilibrium equations on every dof, R(x, lambda) = f_int(u) - sum_k lambda_k f_k,
+ * with u = x + sum_k lambda_k g_k: x carries the free dofs (zero where prescribed),
+ * g_k the prescribed values per unit load factor. The tangent is the bulk
+ * matrix plus the cohesive faces, rows of prescribed dofs replaced by the
+ * identity, factorised by a sparse direct solver (Amesos, serial or MPI).
+ * This is the strategy for any number of cohesive faces.
+ */
+template <int dim> class SparseSystem
+{
+public:
+  using VectorType = dealii::TrilinosWrappers::MPI::Vector;
 
-    SparseSystem(DGModel<dim> &model, const std::string &amesos_solver = "Amesos_Mumps");
+  SparseSystem(DGModel<dim> &model, const std::string &amesos_solver = "Amesos_Mumps");
 
-    void
-    initialize_vector(VectorType &vector) const;
+  void
+  initialize_vector(VectorType &vector) const;
 
-    /// Evaluate the residual (and conjugate forces, energies) at (x, loads); with the
-    /// tangent also assemble and factorise it and compute the load derivatives.
-    void
-    evaluate(const VectorType &x, const std::vector<double> &loads, bool with_tangent);
+  /// Evaluate the residual (and conjugate forces, energies) at (x, loads); with the
+  /// tangent also assemble and factorise it and compute the load derivatives.
+  void
+  evaluate(const VectorType &x, const std::vector<double> &loads, bool with_tangent);
 
-    /// R on the free dofs (zero on prescribed ones), at the last evaluation.
-    const VectorType &
-    residual() const;
+  /// R on the free dofs (zero on prescribed ones), at the last evaluation.
+  const VectorType &
+  residual() const;
 
-    /// dR/dlambda_k on the free dofs, at the last tangent evaluation.
-    const VectorType &
-    load_derivative(unsigned int load) const;
+  /// dR/dlambda_k on the free dofs, at the last tangent evaluation.
+  const VectorType &
+  load_derivative(unsigned int load) const;
 
-    /// Solve with the last factorised tangent.
-    void
-    solve(const VectorType &rhs, VectorType &solution);
+  /// Solve with the last factorised tangent.
+  void
+  solve(const VectorType &rhs, VectorType &solution);
 
-    /// For a displacement load, the work-conjugate reaction g_k . f_int (N per m of load
-    /// factor); for a traction load, the work-conjugate displacement f_k . u.
-    double
-    conjugate(unsigned int load) const;
+  /// For a displacement load, the work-conjugate reaction g_k . f_int (N per m of load
+  /// factor); for a traction load, the work-conjugate displacement f_k . u.
+  double
+  conjugate(unsigned int load) const;
 
-    /// d conjugate(load) / dx (on the free dofs) and d conjugate(load) / dlambda_j, at
-    /// the last tangent evaluation. For a displacement load the gradient is K g_k, which
-    /// is d/dx of g_k . f_int where the tangent is symmetric (everywhere but slipping
-    /// friction on prescribed dofs: the path constraints only need it approximately).
-    void
-    conjugate_derivatives(unsigned int load, VectorType &gradient, std::vector<double> &d_loads) const;
+  /// d conjugate(load) / dx (on the free dofs) and d conjugate(load) / dlambda_j, at
+  /// the last tangent evaluation. For a displacement load the gradient is K g_k, which
+  /// is d/dx of g_k . f_int where the tangent is symmetric (everywhere but slipping
+  /// friction on prescribed dofs: the path constraints only need it approximately).
+  void
+  conjugate_derivatives(unsigned int         load,
+                        VectorType          &gradient,
+                        std::vector<double> &d_loads) const;
 
-    /// The jump of global cohesive point `point` along the local `direction` as a linear
-    /// function a . x + b . loads.
-    void
-    jump_functional(unsigned int                  point,
-                    const dealii::Tensor<1, dim> &direction,
-                    VectorType                   &a,
-                    std::vector<double>          &b) const;
+  /// The jump of global cohesive point `point` along the local `direction` as a linear
+  /// function a . x + b . loads.
+  void
+  jump_functional(unsigned int                  point,
+                  const dealii::Tensor<1, dim> &direction,
+                  VectorType                   &a,
+                  std::vector<double>          &b) const;
 
-    /// Scale of the forces in equilibrium, for relative residuals: the norm of the
-    /// reactions conjugate to the displacement loads plus the applied tractions.
-    double
-    force_scale() const;
+  /// Scale of the forces in equilibrium, for relative residuals: the norm of the
+  /// reactions conjugate to the displacement loads plus the applied tractions.
+  double
+  force_scale() const;
 
-    /// The smallest residual the arithmetic resolves at the last evaluation:
-    /// the bulk forces are sums of terms up to |K| |u|, which cancel in equilibrium.
-    double
-    roundoff_floor() const;
+  /// The smallest residual the arithmetic resolves at the last evaluation:
+  /// the bulk forces are sums of terms up to |K| |u|, which cancel in equilibrium.
+  double
+  roundoff_floor() const;
 
-    /// 0.5 u . K_bulk u at the last evaluation.
-    double
-    elastic_energy() const;
+  /// 0.5 u . K_bulk u at the last evaluation.
+  double
+  elastic_energy() const;
 
-    /// The full displacement at the last evaluation, with ghost entries.
-    const VectorType &
-    displacement() const;
+  /// The full displacement at the last evaluation, with ghost entries.
+  const VectorType &
+  displacement() const;
 
-    DGModel<dim> &
-    model();
+  DGModel<dim> &
+  model();
 
-    /// The last assembled tangent (rows of prescribed dofs are the identity).
-    const dealii::TrilinosWrappers::SparseMatrix &
-    tangent_matrix() const;
+  /// The last assembled tangent (rows of prescribed dofs are the identity).
+  const dealii::TrilinosWrappers::SparseMatrix &
+  tangent_matrix() const;
 
-  private:
-    DGModel<dim> &dg;
-    std::string   solver_name;
+private:
+  DGModel<dim> &dg;
+  std::string   solver_name;
 
-    VectorType u, u_ghosted, cohesive_force, internal_force, r;
-    std::vector<VectorType> q, lifts_ghosted;
-    /// g_j . K g_k, the coupling of the prescribed displacements through the tangent.
-    std::vector<std::vector<double>> lift_stiffness;
-    std::vector<double>     conjugates;
-    double                  scale  = 0.;
-    double                  energy = 0.;
-    double                  bulk_norm = 0.;
-    double                  floor     = 0.;
+  VectorType              u, u_ghosted, cohesive_force, internal_force, r;
+  std::vector<VectorType> q, lifts_ghosted;
+  /// g_j . K g_k, the coupling of the prescribed displacements through the tangent.
+  std::vector<std::vector<double>> lift_stiffness;
+  std::vector<double>              conjugates;
+  double                           scale     = 0.;
+  double                           energy    = 0.;
+  double                           bulk_norm = 0.;
+  double                           floor     = 0.;
 
-    std::vector<dealii::types::global_dof_index> prescribed_rows;
-    dealii::TrilinosWrappers::SparseMatrix       tangent;
-    dealii::SolverControl                        control;
-    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct;
-  };
+  std::vector<dealii::types::global_dof_index>            prescribed_rows;
+  dealii::TrilinosWrappers::SparseMatrix                  tangent;
+  dealii::SolverControl                                   control;
+  std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct;
+};
 } // namespace ljcz
 
 #endif
