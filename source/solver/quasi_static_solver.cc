@@ -489,15 +489,11 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
   maximum_increment =
       stage.maximum_increment > 0. ? stage.maximum_increment : stepping.maximum_increment;
   // The peak, the slope and the force columns are those of this stage's load.
-  peak       = 0.;
-  peak_at    = 0.;
-  last_slope = 0.;
-  {
-    const double thickness_k = dim == 2 ? dg.description().thickness : 1.;
-    figures.force            = dg.is_displacement_load(k)
-                                   ? conjugates_committed[k] * thickness_k
-                                   : loads_committed[k] * dg.traction_area(k) * thickness_k;
-  }
+  peak          = 0.;
+  peak_at       = 0.;
+  last_slope    = 0.;
+  figures.force = dg.is_displacement_load(k) ? conjugates_committed[k] * thickness
+                                             : loads_committed[k] * dg.traction_area(k) * thickness;
   control = choice == "opening" || choice == "slip" ? Control::opening : Control::displacement;
   AssertThrow(stage.servo_load == dealii::numbers::invalid_unsigned_int ||
                   (stage.servo_load < loads.size() && stage.servo_load != k &&
