@@ -38,7 +38,7 @@ struct LinearSolverParameters
 /// Entries of subsection "Path following".
 struct PathFollowingParameters
 {
-  /// displacement | opening | dissipation | automatic
+  /// displacement | opening | slip | dissipation | automatic
   std::string  control                       = "displacement";
   double       initial_increment             = 1e-6;
   double       minimum_increment             = 1e-12;
