@@ -1,19 +1,19 @@
-# Unit tests of the cohesive laws: one executable per tests/<name>.cc, linked to
-# ljcz_core, registered with ctest under the labels "unit" and "law".
-function(ljcz_add_unit_test name)
+# C++ tests: one executable per tests/<name>.cc, linked to ljcz_core, registered with
+# ctest under the given labels.
+function(ljcz_add_cxx_test name labels)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
   target_link_libraries(${name} ljcz_core)
   deal_ii_setup_target(${name})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS "unit;law")
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
-ljcz_add_unit_test(law_constants)
-ljcz_add_unit_test(law_peak_and_areas)
-ljcz_add_unit_test(law_tangent)
-ljcz_add_unit_test(law_unloading_energy)
-ljcz_add_unit_test(law_no_nan)
-ljcz_add_unit_test(law_registry)
+ljcz_add_cxx_test(law_constants "unit;law")
+ljcz_add_cxx_test(law_peak_and_areas "unit;law")
+ljcz_add_cxx_test(law_tangent "unit;law")
+ljcz_add_cxx_test(law_unloading_energy "unit;law")
+ljcz_add_cxx_test(law_no_nan "unit;law")
+ljcz_add_cxx_test(law_registry "unit;law")
 
 # Input checks and the material-point driver, through the ljcz executable.
 add_test(NAME bad_inputs
@@ -23,7 +23,9 @@ add_test(NAME material_point
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/material_point.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/material_point.prm)
 set_tests_properties(material_point PROPERTIES LABELS "input;scene")
-include(${CMAKE_CURRENT_SOURCE_DIR}/solver_tests.cmake)
+ljcz_add_cxx_test(solver_patch_test "unit;solver")
+ljcz_add_cxx_test(solver_cohesive_patch "unit;solver")
+ljcz_add_cxx_test(solver_jacobian "unit;solver")
 
 # Scene regressions and the parallel check, through the ljcz executable.
 add_test(NAME scene_mode_I
