@@ -18,21 +18,27 @@ import tempfile
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
 
 
-def make_mode_I_prm(output, geometry):
-    """A Mode-I tension prm: `geometry` entries go into subsection Geometry."""
+def make_mode_I_prm(output, geometry, measure):
+    """A Mode-I tension prm: `geometry` entries go into subsection Geometry, `measure` entries
+    into Path following/Two-point measure (with Control = two-point when there are any)."""
     lines = ["set Scene = mode I tension", "set Output directory = " + output, "subsection Geometry"]
     for key, value in geometry.items():
         lines.append("  set %s = %s" % (key, value))
     lines.append("end")
+    if measure is not None:
+        lines += ["subsection Path following", "  set Control = two-point",
+                  "  subsection Two-point measure"]
+        lines += ["    set %s = %s" % item for item in measure.items()]
+        lines += ["  end", "end"]
     return "\n".join(lines) + "\n"
 
 
 def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="", scene=True,
-             mode_I=None):
+             mode_I=None, measure=None):
     """A material-point prm: `lj` entries go into subsection Lennard-Jones. With `mode_I`
-    (Geometry entries), a Mode-I tension prm instead."""
+    (Geometry entries) and `measure`, a Mode-I tension prm instead."""
     if mode_I is not None:
-        return make_mode_I_prm(output, mode_I)
+        return make_mode_I_prm(output, mode_I, measure)
     lines = []
     if scene:
         lines.append("set Scene = material point")
@@ -104,6 +110,14 @@ def main():
         ("interface off the mesh lines", dict(mode_I={"Interface height": "0.1037"}),
          ["Interface height"], "0.1037"),
         ("negative thickness", dict(mode_I={"Thickness": "-1"}), ["Thickness"], "-1"),
+        ("two-point control without points", dict(mode_I={}, measure={}), ["First point"],
+         "Control = two-point"),
+        ("measure point with 3 coordinates in 2D",
+         dict(mode_I={}, measure={"First point": "0.05, 0.09, 0.5", "Second point": "0.05, 0.11"}),
+         ["First point"], "0.5"),
+        ("measure point outside the body",
+         dict(mode_I={}, measure={"First point": "0.05, 0.09", "Second point": "0.05, 0.37"}),
+         ["Second point"], "0.37"),
     ]
 
     with tempfile.TemporaryDirectory(prefix="ljcz-bad-inputs-") as tmp:

@@ -11,7 +11,10 @@ c = -1/8, exact calibration), not the solver's, and checks that every computed
 the turning point (u decreasing) were computed, and that the run went down below 5 %
 of the peak force. Three bars: the shipped one (L = 0.2 m, E = 1.5 GPa) and two harder
 ones (L = 2 m; E = 0.5 GPa), whose snap-back is much more violent; and the shipped one
-under indirect displacement control (the opening of the widest-open point).
+under indirect displacement control: the opening of the widest-open point, and a two-point
+measure (a CMOD) straddling the interface, with both linear-solver strategies. The bar
+fixes that measure too: points e above and below the interface measure
+delta + 2 e T / E = u - (L - 2 e) F / (A E), to the same tolerance.
 
 Tolerance: the issue asks for 0.5 % of the peak u and F. The bar is uniform, the DG bulk
 is exact for it and Newton stops at 1e-8 of the force scale, so the points lie on the
@@ -93,6 +96,25 @@ def path_distance(u, F, sigma_t, energy, length, modulus, area):
     return min(distance(found), distance(end * best / samples))
 
 
+def two_point_settings(strategy, offset):
+    """Control on the opening between (0.0375, 0.1 - offset) and (0.0375, 0.1 + offset),
+    cell centres of the 4 x 8 mesh off its cell faces."""
+    return ("subsection Linear solver\n set Strategy = %s\nend\n"
+            "subsection Path following\n set Control = two-point\n"
+            " subsection Two-point measure\n  set Name = cmod\n"
+            "  set First point = 0.0375, %.17g\n  set Second point = 0.0375, %.17g\n end\nend"
+            % (strategy, 0.1 - offset, 0.1 + offset))
+
+
+def check_measure(checks, name, header, rows, offset, length, modulus, area):
+    u, F, cmod = (header.index(column) for column in ("displacement", "force", "cmod"))
+    scale = max(abs(row[cmod]) for row in rows)
+    worst = max(abs(row[cmod] - (row[u] - (length - 2. * offset) * row[F] / (area * modulus)))
+                for row in rows) / scale
+    checks.check(worst <= TOLERANCE, "%s: cmod column against the bar, largest error %.2e of its "
+                 "largest value (limit %.0e)" % (name, worst, TOLERANCE))
+
+
 def check_bar(checks, ljcz, base, tmp, name, settings, length, modulus):
     sigma_t, energy, area = 1e6, 100., 0.1
     prm, output = t.write_prm(base, tmp, name, settings)
@@ -111,6 +133,7 @@ def check_bar(checks, ljcz, base, tmp, name, settings, length, modulus):
     checks.check(points[-1][1] < 0.05 * points[peak_index][1] and "fell below" in summary["message"],
                  "%s: run down to %.3f of the peak force (%s)" % (name, points[-1][1] / points[peak_index][1],
                                                                   summary["message"]))
+    return header, rows
 
 
 def main():
@@ -124,6 +147,12 @@ def main():
                   "subsection Elastic material\n set Young's modulus = 0.5e9\nend", 0.2, 0.5e9)
         check_bar(checks, ljcz, base, tmp, "L-0.2m-opening-control",
                   "subsection Path following\n set Control = opening\nend", 0.2, 1.5e9)
+        offset = 0.0125
+        for strategy in ("condensed", "sparse direct"):
+            name = "L-0.2m-two-point-control-" + strategy.replace(" ", "-")
+            header, rows = check_bar(checks, ljcz, base, tmp, name, two_point_settings(strategy, offset),
+                                     0.2, 1.5e9)
+            check_measure(checks, name, header, rows, offset, 0.2, 1.5e9, 0.1)
     return checks.report()
 
 

@@ -7,6 +7,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace ljcz::Scenes
 {
@@ -68,6 +69,45 @@ check_block_geometry(const double       width,
               "a mesh line: Interface height / Height * Cells along height must be an integer");
 }
 
+namespace
+{
+/// The measure of Path following/Two-point measure, checked against the dimension.
+template <int dim>
+PointMeasure<dim>
+two_point_measure(const PathFollowingParameters &parameters)
+{
+  const std::string path = "Path following/Two-point measure/";
+  const auto point_of    = [&](const std::vector<double> &coordinates, const std::string &entry) {
+    std::ostringstream text;
+    for (unsigned int d = 0; d < coordinates.size(); ++d)
+      text << (d > 0 ? ", " : "") << coordinates[d];
+    check_entry(coordinates.size() == dim,
+                path + entry,
+                text.str(),
+                std::to_string(dim) + " coordinates (Dimension = " + std::to_string(dim) + ")");
+    dealii::Point<dim> point;
+    for (unsigned int d = 0; d < dim; ++d)
+      point[d] = coordinates[d];
+    return point;
+  };
+  PointMeasure<dim> measure;
+  measure.name   = parameters.measure_name;
+  measure.entry  = "Path following/Two-point measure";
+  measure.first  = point_of(parameters.measure_first, "First point");
+  measure.second = point_of(parameters.measure_second, "Second point");
+  measure.direction =
+      parameters.measure_direction.empty()
+          ? measure.second - measure.first
+          : dealii::Tensor<1, dim>(point_of(parameters.measure_direction, "Direction"));
+  check_entry(measure.direction.norm() > 0.,
+              path + "Direction",
+              measure.direction.norm(),
+              "a nonzero vector (or distinct points when it is empty)");
+  measure.direction /= measure.direction.norm();
+  return measure;
+}
+} // namespace
+
 template <int dim>
 MeshedRun<dim>::MeshedRun(const MeshedSceneParameters &parameters, dealii::ParameterHandler &prm)
     : parameters(parameters), cohesive_law(CohesiveLaws::create_cohesive_law<dim>(prm)),
@@ -97,8 +137,11 @@ MeshedRun<dim>::run(const std::string                                           
                     const std::vector<LoadStage>                                     &stages,
                     const std::function<void(const RunResults<dim> &, JsonObject &)> &figures)
 {
+  ModelDescription<dim> with_measures = description;
+  if (!parameters.path_following.measure_first.empty())
+    with_measures.measures.push_back(two_point_measure<dim>(parameters.path_following));
+  dg->setup(with_measures);
   prepare_output_directory(parameters.output_directory);
-  dg->setup(description);
 
   // Condense when the cohesive-face dofs are a small part of the problem.
   const double interface_dofs = dealii::Utilities::MPI::sum(

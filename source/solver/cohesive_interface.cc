@@ -267,17 +267,6 @@ CohesiveInterface<dim>::largest_jump(const bool slip, MPI_Comm communicator) con
   return {chosen, direction};
 }
 
-template <int dim>
-double
-CohesiveInterface<dim>::jump_along(const unsigned int            point,
-                                   const dealii::Tensor<1, dim> &direction,
-                                   MPI_Comm                      communicator) const
-{
-  const bool mine = point >= global_offset && point < global_offset + weights.size();
-  return dealii::Utilities::MPI::sum(mine ? jumps[point - global_offset] * direction : 0.,
-                                     communicator);
-}
-
 template class CohesiveInterface<2>;
 template class CohesiveInterface<3>;
 } // namespace ljcz

@@ -82,8 +82,8 @@ template <int dim>
 CondensedSystem<dim>::CondensedSystem(DGModel<dim> &model)
     : dg(model), comm(model.communicator()),
       rank(dealii::Utilities::MPI::this_mpi_process(model.communicator())),
-      n_loads(model.description().n_loads), k_ref(model.cohesive_law().initial_normal_stiffness()),
-      mumps(model.communicator())
+      n_loads(model.description().n_loads), n_measures(model.description().measures.size()),
+      k_ref(model.cohesive_law().initial_normal_stiffness()), mumps(model.communicator())
 {
   gather_interface();
   compute_schur_complement();
@@ -222,15 +222,19 @@ CondensedSystem<dim>::compute_schur_complement()
   bulk_columns = gather_to_root(comm, columns);
   bulk_values  = gather_to_root(comm, values);
 
+  // Rank 0 gets the nonzero entries of a distributed vector as (index, value) pairs.
+  const auto gather_entries = [&](const dealii::TrilinosWrappers::MPI::Vector &vector) {
+    std::vector<double> entries;
+    for (const auto i : dg.locally_owned_dofs())
+      if (vector[i] != 0.)
+        entries.insert(entries.end(), {double(i), vector[i]});
+    return gather_to_root(comm, entries);
+  };
   traction_loads.assign(n_loads, {});
   for (unsigned int k = 0; k < n_loads; ++k)
     if (!dg.is_displacement_load(k))
       {
-        std::vector<double> entries;
-        for (const auto i : dg.locally_owned_dofs())
-          if (dg.traction_load(k)[i] != 0.)
-            entries.insert(entries.end(), {double(i), dg.traction_load(k)[i]});
-        const std::vector<double> all = gather_to_root(comm, entries);
+        const std::vector<double> all = gather_entries(dg.traction_load(k));
         if (rank == 0)
           {
             traction_loads[k].assign(dg.dof_handler().n_dofs(), 0.);
@@ -238,12 +242,16 @@ CondensedSystem<dim>::compute_schur_complement()
               traction_loads[k][std::size_t(all[e])] = all[e + 1];
           }
       }
+  std::vector<std::vector<double>> measure_entries(n_measures);
+  for (unsigned int m = 0; m < n_measures; ++m)
+    measure_entries[m] = gather_entries(dg.measure_functional(m));
 
   const unsigned int  n_c = interface_dofs.size();
-  const unsigned int  n_s = n_c + n_loads;
+  const unsigned int  n_s = n_c + n_loads + n_measures;
   std::vector<double> schur;
   std::vector<int>    m_rows, m_columns, schur_variables;
   std::vector<double> m_values;
+  measure_prescribed.reinit(n_measures, n_loads);
   if (rank == 0)
     {
       // MUMPS numbering: free dofs, then one variable per load factor.
@@ -282,24 +290,55 @@ CondensedSystem<dim>::compute_schur_complement()
                 add(n_free + k, mumps_index[i], -traction_loads[k][i]);
               }
         }
+      // A measure c . u is a traction load with f = c held at zero: its Schur row gives
+      // -c . u on the free dofs; its prescribed part moves with the load factors.
+      for (unsigned int m = 0; m < n_measures; ++m)
+        {
+          const int variable = n_free + n_loads + m;
+          add(variable, variable, 0.);
+          for (unsigned int e = 0; e < measure_entries[m].size(); e += 2)
+            {
+              const auto   index = std::size_t(measure_entries[m][e]);
+              const double c     = measure_entries[m][e + 1];
+              if (mumps_index[index] >= 0)
+                {
+                  add(mumps_index[index], variable, -c);
+                  add(variable, mumps_index[index], -c);
+                }
+              else
+                for (const ConstrainedDof &dof : all_constrained)
+                  if (dof.index == index)
+                    measure_prescribed(m, dof.load) += c * dof.value;
+            }
+        }
       for (const auto index : interface_dofs)
         schur_variables.push_back(mumps_index[index]);
-      for (unsigned int k = 0; k < n_loads; ++k)
+      for (unsigned int k = 0; k < n_loads + n_measures; ++k)
         schur_variables.push_back(n_free + k);
     }
   n_free = dealii::Utilities::MPI::broadcast(comm, n_free, 0);
-  schur  = mumps.factorize(n_free + n_loads, m_rows, m_columns, m_values, schur_variables);
+  schur =
+      mumps.factorize(n_free + n_loads + n_measures, m_rows, m_columns, m_values, schur_variables);
   schur.resize(n_s * n_s);
   MPI_Bcast(schur.data(), schur.size(), MPI_DOUBLE, 0, comm);
+  for (unsigned int m = 0; m < n_measures; ++m)
+    for (unsigned int k = 0; k < n_loads; ++k)
+      measure_prescribed(m, k) =
+          dealii::Utilities::MPI::broadcast(comm, rank == 0 ? measure_prescribed(m, k) : 0., 0);
 
   S_cc.reinit(n_c, n_c);
   S_cl.reinit(n_c, n_loads);
   S_ll.reinit(n_loads, n_loads);
+  S_mc.reinit(n_measures, n_c);
+  S_ml.reinit(n_measures, n_loads);
+  const unsigned int n_cl = n_c + n_loads;
   for (unsigned int i = 0; i < n_s; ++i)
-    for (unsigned int j = 0; j < n_s; ++j)
+    for (unsigned int j = 0; j < n_cl; ++j)
       {
         const double value = schur[i * n_s + j];
-        if (i < n_c && j < n_c)
+        if (i >= n_cl)
+          (j < n_c ? S_mc(i - n_cl, j) : S_ml(i - n_cl, j - n_c)) = value;
+        else if (i < n_c && j < n_c)
           S_cc(i, j) = value;
         else if (i < n_c)
           S_cl(i, j - n_c) = value;
@@ -564,7 +603,7 @@ CondensedSystem<dim>::displacement()
       for (const ConstrainedDof &dof : all_constrained)
         u[dof.index] = loads_last[dof.load] * dof.value;
       // Interior equations: K_ii u_i = -K_i(known) u_known + tractions.
-      std::vector<double> rhs(n_free + n_loads, 0.);
+      std::vector<double> rhs(n_free + n_loads + n_measures, 0.);
       std::vector<bool>   known(n_dofs, false);
       for (const auto index : interface_dofs)
         known[index] = true;
@@ -674,6 +713,20 @@ CondensedSystem<dim>::jump_functional(const unsigned int            point,
       else
         b[source.load] += weight * source.value;
     }
+}
+
+template <int dim>
+void
+CondensedSystem<dim>::measure_functional(const unsigned int   measure,
+                                         VectorType          &a,
+                                         std::vector<double> &b) const
+{
+  a.reinit(interface_dofs.size());
+  for (unsigned int i = 0; i < interface_dofs.size(); ++i)
+    a[i] = -S_mc(measure, i);
+  b.resize(n_loads);
+  for (unsigned int k = 0; k < n_loads; ++k)
+    b[k] = measure_prescribed(measure, k) - S_ml(measure, k);
 }
 
 template <int dim>

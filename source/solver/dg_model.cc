@@ -9,7 +9,11 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
 
+#include <cmath>
+#include <limits>
 #include <map>
+#include <sstream>
+#include <string>
 
 namespace ljcz
 {
@@ -76,6 +80,7 @@ DGModel<dim>::setup(const ModelDescription<dim> &description)
   assemble_bulk_matrix();
   locate_constrained_dofs();
   assemble_traction_loads();
+  assemble_measures();
 
   const unsigned int                n_q = parameters.degree + 1;
   const dealii::Quadrature<dim - 1> quadrature =
@@ -350,6 +355,86 @@ DGModel<dim>::assemble_traction_loads()
     vector.compress(dealii::VectorOperation::add);
   for (double &area : loaded_areas)
     area = dealii::Utilities::MPI::sum(area, mpi_communicator);
+}
+
+template <int dim>
+void
+DGModel<dim>::assemble_measures()
+{
+  measures.assign(model.measures.size(), VectorType(owned, mpi_communicator));
+  for (unsigned int m = 0; m < model.measures.size(); ++m)
+    {
+      const PointMeasure<dim> &measure = model.measures[m];
+      add_point_value(
+          measure.first, -measure.direction, measure.entry + "/First point", measures[m]);
+      add_point_value(
+          measure.second, measure.direction, measure.entry + "/Second point", measures[m]);
+      measures[m].compress(dealii::VectorOperation::add);
+    }
+}
+
+template <int dim>
+void
+DGModel<dim>::add_point_value(const dealii::Point<dim>     &point,
+                              const dealii::Tensor<1, dim> &direction,
+                              const std::string            &entry,
+                              VectorType                   &functional) const
+{
+  // DG values jump across faces: a point on a face takes its value from one cell, the
+  // same on every partition, the one whose centre is nearest (then the least CellId).
+  std::pair<double, std::string> best(std::numeric_limits<double>::infinity(), "");
+  std::map<std::string,
+           std::pair<typename dealii::DoFHandler<dim>::active_cell_iterator, dealii::Point<dim>>>
+      candidates;
+  for (const auto &cell : dofs.active_cell_iterators())
+    if (cell->is_locally_owned())
+      {
+        dealii::Point<dim> unit;
+        try
+          {
+            unit = mapping_q.transform_real_to_unit_cell(cell, point);
+          }
+        catch (const typename dealii::Mapping<dim>::ExcTransformationFailed &)
+          {
+            continue;
+          }
+        if (!dealii::GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10))
+          continue;
+        const std::pair<double, std::string> key(cell->center().distance(point),
+                                                 cell->id().to_string());
+        candidates[key.second] = {cell, dealii::GeometryInfo<dim>::project_to_unit_cell(unit)};
+        best                   = std::min(best, key);
+      }
+  for (const auto &other : dealii::Utilities::MPI::all_gather(mpi_communicator, best))
+    best = std::min(best, other);
+  std::ostringstream coordinates;
+  for (unsigned int d = 0; d < dim; ++d)
+    coordinates << (d > 0 ? ", " : "") << point[d];
+  check_entry(std::isfinite(best.first), entry, coordinates.str(), "a point inside the body");
+  const auto found = candidates.find(best.second);
+  if (found == candidates.end())
+    return;
+
+  const auto &[cell, unit] = found->second;
+  dealii::FEValues<dim> values(mapping_q,
+                               fe,
+                               dealii::Quadrature<dim>(std::vector<dealii::Point<dim>>{unit}),
+                               dealii::update_values);
+  values.reinit(cell);
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  cell->get_dof_indices(cell_dofs);
+  for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+    {
+      const unsigned int component = fe.system_to_component_index(i).first;
+      functional(cell_dofs[i]) += values.shape_value(i, 0) * direction[component];
+    }
+}
+
+template <int dim>
+const typename DGModel<dim>::VectorType &
+DGModel<dim>::measure_functional(const unsigned int measure) const
+{
+  return measures[measure];
 }
 
 template <int dim>

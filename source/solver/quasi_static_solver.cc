@@ -66,6 +66,15 @@ QuasiStaticSolver<dim, System>::QuasiStaticSolver(System                        
       else
         columns.insert(columns.end(), {name + "_traction", name + "_displacement"});
     }
+  measure_gradients.resize(description.measures.size());
+  measure_load_weights.resize(description.measures.size());
+  for (unsigned int m = 0; m < description.measures.size(); ++m)
+    {
+      system.measure_functional(m, measure_gradients[m], measure_load_weights[m]);
+      columns.push_back(description.measures[m].name);
+    }
+  AssertThrow(stepping.control != "two-point" || !measure_gradients.empty(),
+              dealii::ExcMessage("internal: control 'two-point' without a measure"));
   if (dealii::Utilities::MPI::this_mpi_process(dg.communicator()) == 0)
     {
       history = std::make_unique<CsvWriter>(directory + "/history.csv", columns);
@@ -78,6 +87,17 @@ double
 QuasiStaticSolver<dim, System>::residual_norm() const
 {
   return system.residual().l2_norm();
+}
+
+template <int dim, class System>
+double
+QuasiStaticSolver<dim, System>::linear_value(const VectorType          &a,
+                                             const std::vector<double> &b) const
+{
+  double value = a * x;
+  for (unsigned int k = 0; k < b.size(); ++k)
+    value += b[k] * loads[k];
+  return value;
 }
 
 template <int dim, class System>
@@ -133,8 +153,8 @@ QuasiStaticSolver<dim, System>::constraint_value(const StepConstraint &constrain
     case Control::force:
       return system.conjugate(constraint.bordered_load) - constraint.target_force;
     case Control::opening:
-      return dg.interface().jump_along(constraint.point, constraint.direction, dg.communicator()) -
-             constraint.start_opening - constraint.increment;
+      return linear_value(constraint.measure_gradient, constraint.measure_load_weights) -
+             constraint.start_measure - constraint.increment;
     case Control::dissipation:
       {
         std::vector<double> P, Q;
@@ -157,8 +177,8 @@ QuasiStaticSolver<dim, System>::constraint_tolerance(const StepConstraint &const
     return newton.residual_tolerance * std::abs(constraint.target_force) +
            1e-10 * std::abs(system.conjugate(constraint.bordered_load));
   if (constraint.control == Control::opening)
-    magnitude = std::abs(
-        dg.interface().jump_along(constraint.point, constraint.direction, dg.communicator()));
+    magnitude =
+        std::abs(linear_value(constraint.measure_gradient, constraint.measure_load_weights));
   else if (constraint.control == Control::dissipation)
     {
       std::vector<double> P, Q;
@@ -179,8 +199,8 @@ QuasiStaticSolver<dim, System>::linearize_constraint(const StepConstraint &const
   b.assign(loads.size(), 0.);
   if (constraint.control == Control::opening)
     {
-      a = constraint.opening_gradient;
-      b = constraint.opening_load_weights;
+      a = constraint.measure_gradient;
+      b = constraint.measure_load_weights;
       return;
     }
   if (constraint.control == Control::force)
@@ -240,8 +260,8 @@ QuasiStaticSolver<dim, System>::newton_step(const LoadStage &stage,
   }
   tangent_current = false;
 
-  VectorType trial, rhs, a;
-  system.initialize_vector(trial);
+  VectorType start_x, rhs, a;
+  system.initialize_vector(start_x);
   system.initialize_vector(rhs);
   system.initialize_vector(a);
   std::vector<VectorType> dx_load(n_b), gradients(n_b);
@@ -344,28 +364,31 @@ QuasiStaticSolver<dim, System>::newton_step(const LoadStage &stage,
             }
         }
 
-      // Backtracking line search on the residual (and the constraints).
+      // Backtracking line search on the residual (and the constraints). The trial
+      // state is x itself: the constraints read the state last evaluated. From rest
+      // (no force yet, scale 0) the merit is undefined and the full step is taken.
       const double        start = merit(last_residual, scale);
       std::vector<double> start_loads(n_b);
       for (unsigned int i = 0; i < n_b; ++i)
         start_loads[i] = loads[borders[i].bordered_load];
+      start_x      = x;
       double alpha = 1.;
       for (unsigned int search = 0;; ++search)
         {
-          trial = x;
-          trial.add(alpha, dx);
+          x = start_x;
+          x.add(alpha, dx);
           for (unsigned int i = 0; i < n_b; ++i)
             loads[borders[i].bordered_load] = start_loads[i] + alpha * d_lambda[i];
           {
             dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
-            system.evaluate(trial, loads, true);
+            system.evaluate(x, loads, true);
           }
           constraint_values();
-          if (merit(residual_norm(), scale) < start || search == newton.line_search_steps)
+          if (!std::isfinite(start) || merit(residual_norm(), scale) < start ||
+              search == newton.line_search_steps)
             break;
           alpha *= 0.5;
         }
-      x = trial;
     }
 }
 
@@ -429,6 +452,10 @@ QuasiStaticSolver<dim, System>::record_step(const LoadStage &stage, const unsign
   ++n_steps;
   n_iterations += iterations;
   const double time = travelled / stepping.loading_velocity;
+  // Collective (a distributed dot product): before the rank-0 part.
+  std::vector<double> measure_values;
+  for (unsigned int m = 0; m < measure_gradients.size(); ++m)
+    measure_values.push_back(linear_value(measure_gradients[m], measure_load_weights[m]));
   if (history)
     {
       std::vector<double> row = {double(n_steps),
@@ -449,6 +476,7 @@ QuasiStaticSolver<dim, System>::record_step(const LoadStage &stage, const unsign
           row.insert(row.end(), {loads[j], conjugates_committed[j] * thickness});
         else
           row.insert(row.end(), {loads[j], conjugates_committed[j] / dg.traction_area(j)});
+      row.insert(row.end(), measure_values.begin(), measure_values.end());
       history->write_row(row);
     }
 
@@ -494,7 +522,9 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
   last_slope    = 0.;
   figures.force = dg.is_displacement_load(k) ? conjugates_committed[k] * thickness
                                              : loads_committed[k] * dg.traction_area(k) * thickness;
-  control = choice == "opening" || choice == "slip" ? Control::opening : Control::displacement;
+  control       = choice == "opening" || choice == "slip" || choice == "two-point"
+                      ? Control::opening
+                      : Control::displacement;
   AssertThrow(stage.servo_load == dealii::numbers::invalid_unsigned_int ||
                   (stage.servo_load < loads.size() && stage.servo_load != k &&
                    dg.is_displacement_load(stage.servo_load)),
@@ -551,20 +581,27 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
         constraint.increment = direction * std::min(increment_displacement, std::abs(remaining));
       else if (control == Control::opening)
         {
-          const auto widest = dg.interface().largest_jump(choice == "slip", dg.communicator());
-          if (widest.first == dealii::numbers::invalid_unsigned_int)
-            control = constraint.control = Control::displacement;
+          if (choice == "two-point")
+            {
+              constraint.measure_gradient     = measure_gradients[0];
+              constraint.measure_load_weights = measure_load_weights[0];
+            }
           else
             {
-              constraint.point     = widest.first;
-              constraint.direction = widest.second;
-              constraint.start_opening =
-                  dg.interface().jump_along(widest.first, widest.second, dg.communicator());
+              const auto widest = dg.interface().largest_jump(choice == "slip", dg.communicator());
+              if (widest.first == dealii::numbers::invalid_unsigned_int)
+                control = constraint.control = Control::displacement;
+              else
+                system.jump_functional(widest.first,
+                                       widest.second,
+                                       constraint.measure_gradient,
+                                       constraint.measure_load_weights);
+            }
+          if (control == Control::opening)
+            {
+              constraint.start_measure =
+                  linear_value(constraint.measure_gradient, constraint.measure_load_weights);
               constraint.increment = increment_opening;
-              system.jump_functional(constraint.point,
-                                     constraint.direction,
-                                     constraint.opening_gradient,
-                                     constraint.opening_load_weights);
             }
           if (control == Control::displacement)
             constraint.increment =

@@ -1,6 +1,8 @@
 #include <ljcz/base/parameter_checks.h>
 #include <ljcz/solver/solver_parameters.h>
 
+#include <deal.II/base/utilities.h>
+
 namespace ljcz
 {
 using namespace dealii;
@@ -78,18 +80,20 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
                                             const std::string &maximum_increment)
 {
   prm.enter_subsection("Path following");
-  prm.declare_entry("Control",
-                    "displacement",
-                    Patterns::Selection("displacement|opening|slip|dissipation|automatic"),
-                    "The constraint that fixes each load step, the load factor being an unknown "
-                    "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
-                    "opening of the widest-open intact cohesive point grow by the increment "
-                    "(indirect displacement control, passes snap-backs); 'slip' the same with the "
-                    "slip of the most slipped point (shear tests); 'dissipation' starts "
-                    "under displacement control and, once the faces dissipate, prescribes the "
-                    "energy each step releases (Gutierrez 2004; Verhoosel, Remmers and Gutierrez "
-                    "2009); 'automatic' does the same and returns to displacement control when "
-                    "the response hardens.");
+  prm.declare_entry(
+      "Control",
+      "displacement",
+      Patterns::Selection("displacement|opening|slip|two-point|dissipation|automatic"),
+      "The constraint that fixes each load step, the load factor being an unknown "
+      "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
+      "opening of the widest-open intact cohesive point grow by the increment "
+      "(indirect displacement control, passes snap-backs); 'slip' the same with the "
+      "slip of the most slipped point (shear tests); 'two-point' the same with the "
+      "measure of subsection Two-point measure (a CMOD); 'dissipation' starts "
+      "under displacement control and, once the faces dissipate, prescribes the "
+      "energy each step releases (Gutierrez 2004; Verhoosel, Remmers and Gutierrez "
+      "2009); 'automatic' does the same and returns to displacement control when "
+      "the response hardens.");
   prm.declare_entry("Initial increment",
                     initial_increment,
                     Patterns::Double(0.),
@@ -151,6 +155,29 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
                     Patterns::Double(0.),
                     "Only for the 'time' column: time = accumulated control displacement / "
                     "velocity, the paper's axis (its runs used 1e-8 m/s) [m/s]; range > 0.");
+  prm.enter_subsection("Two-point measure");
+  prm.declare_entry("Name",
+                    "cmod",
+                    Patterns::Anything(),
+                    "Its history.csv column: (u(Second point) - u(First point)) . Direction, "
+                    "the opening between two points of the body (a crack-mouth opening "
+                    "displacement) [m].");
+  prm.declare_entry("First point",
+                    "",
+                    Patterns::List(Patterns::Double(), 0, 3),
+                    "Coordinates x, y (, z) inside the body; empty = no measure [m]. A point on "
+                    "a face between cells takes its value from the cell whose centre is "
+                    "nearest: place the points inside cells, off the cohesive faces.");
+  prm.declare_entry("Second point",
+                    "",
+                    Patterns::List(Patterns::Double(), 0, 3),
+                    "Coordinates x, y (, z) inside the body [m].");
+  prm.declare_entry("Direction",
+                    "",
+                    Patterns::List(Patterns::Double(), 0, 3),
+                    "The component of the displacement difference measured (normalised); "
+                    "empty = from First point to Second point [-].");
+  prm.leave_subsection();
   prm.leave_subsection();
 }
 
@@ -171,6 +198,18 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
   stop_force_fraction           = prm.get_double("Stop force fraction");
   energy_tolerance              = prm.get_double("Energy tolerance");
   loading_velocity              = prm.get_double("Loading velocity");
+  prm.enter_subsection("Two-point measure");
+  const auto coordinates = [&](const std::string &entry) {
+    std::vector<double> values;
+    for (const std::string &text : Utilities::split_string_list(prm.get(entry)))
+      values.push_back(Utilities::string_to_double(text));
+    return values;
+  };
+  measure_name      = prm.get("Name");
+  measure_first     = coordinates("First point");
+  measure_second    = coordinates("Second point");
+  measure_direction = coordinates("Direction");
+  prm.leave_subsection();
   prm.leave_subsection();
   const std::string path = "Path following/";
   check_entry(initial_increment > 0., path + "Initial increment", initial_increment, "> 0");
@@ -197,5 +236,13 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
               stop_force_fraction,
               "a value in [0, 1)");
   check_entry(loading_velocity > 0., path + "Loading velocity", loading_velocity, "> 0 (m/s)");
+  check_entry(control != "two-point" || !measure_first.empty(),
+              path + "Two-point measure/First point",
+              "",
+              "the measure's points (Control = two-point)");
+  check_entry(!measure_name.empty() || measure_first.empty(),
+              path + "Two-point measure/Name",
+              measure_name,
+              "a column name");
 }
 } // namespace ljcz

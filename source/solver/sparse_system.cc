@@ -204,6 +204,22 @@ SparseSystem<dim>::jump_functional(const unsigned int            point,
 }
 
 template <int dim>
+void
+SparseSystem<dim>::measure_functional(const unsigned int   measure,
+                                      VectorType          &a,
+                                      std::vector<double> &b) const
+{
+  const VectorType &c = dg.measure_functional(measure);
+  b.resize(lifts_ghosted.size());
+  for (unsigned int k = 0; k < b.size(); ++k)
+    b[k] = c * dg.lift(k);
+  a = c;
+  for (const ConstrainedDof &dof : dg.constrained_dofs())
+    a[dof.index] = 0.;
+  a.compress(dealii::VectorOperation::insert);
+}
+
+template <int dim>
 double
 SparseSystem<dim>::conjugate(const unsigned int load) const
 {

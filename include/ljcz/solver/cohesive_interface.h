@@ -145,12 +145,6 @@ public:
   std::pair<unsigned int, dealii::Tensor<1, dim>>
   largest_jump(bool slip, MPI_Comm communicator) const;
 
-  /// The jump of global point `point` along the local `direction`, on every rank.
-  double
-  jump_along(unsigned int                  point,
-             const dealii::Tensor<1, dim> &direction,
-             MPI_Comm                      communicator) const;
-
   /// Per-point data of the last evaluated state, for output.
   const std::vector<dealii::Point<dim>> &
   point_locations() const

@@ -17,7 +17,7 @@ namespace ljcz
  * faces (benchmarks.md section 2). Everything else is linear: the bulk
  * matrix, with the load factors as extra variables, is factorised once and
  * its Schur complement S onto (interface dofs, load factors) is the exact
- * reduced stiffness. Newton then works on
+ * reduced stiffness (the model's measures are further Schur variables). Newton then works on
  *   R(x, lambda) = S_cc x + S_cl lambda + B^T W T(B x + B_g lambda) = 0,
  * x the interface dofs, B the jump operator, W the point weights, T the law.
  * Each iteration costs a small dense solve, by Woodbury against the
@@ -74,6 +74,10 @@ public:
                   VectorType                   &a,
                   std::vector<double>          &b) const;
 
+  /// As SparseSystem::measure_functional: the measures are extra Schur variables.
+  void
+  measure_functional(unsigned int measure, VectorType &a, std::vector<double> &b) const;
+
   double
   force_scale() const;
 
@@ -110,9 +114,10 @@ private:
 
   DGModel<dim> &dg;
   MPI_Comm      comm;
-  unsigned int  rank    = 0;
-  unsigned int  n_loads = 0;
-  double        k_ref   = 0.;
+  unsigned int  rank       = 0;
+  unsigned int  n_loads    = 0;
+  unsigned int  n_measures = 0;
+  double        k_ref      = 0.;
 
   // Replicated interface description: global points in rank order.
   std::vector<dealii::types::global_dof_index>         interface_dofs;
@@ -124,8 +129,9 @@ private:
   std::vector<int>                                     point_counts, point_offsets;
   std::map<dealii::types::global_dof_index, DofSource> local_sources;
 
-  // Reduced bulk: S = [S_cc S_cl; S_lc S_ll].
-  dealii::FullMatrix<double>       S_cc, S_cl, S_ll;
+  // Reduced bulk: S = [S_cc S_cl; S_lc S_ll]; the measures' rows S_mc, S_ml and the
+  // part of the measures on prescribed dofs.
+  dealii::FullMatrix<double>       S_cc, S_cl, S_ll, S_mc, S_ml, measure_prescribed;
   dealii::LAPACKFullMatrix<double> S0, Y, G, capacitance;
   dealii::FullMatrix<double>       B_g;
 

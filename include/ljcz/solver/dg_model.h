@@ -16,6 +16,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ljcz
@@ -123,6 +124,10 @@ public:
   bool
   is_displacement_load(unsigned int load) const;
 
+  /// The functional c of description().measures[measure]: its value is c . u.
+  const VectorType &
+  measure_functional(unsigned int measure) const;
+
   CohesiveInterface<dim> &
   interface();
 
@@ -147,6 +152,15 @@ private:
   locate_constrained_dofs();
   void
   assemble_traction_loads();
+  void
+  assemble_measures();
+  /// functional += direction . u(point), in the one cell that owns the point; `entry`
+  /// names the point's prm entry if it lies outside the body.
+  void
+  add_point_value(const dealii::Point<dim>     &point,
+                  const dealii::Tensor<1, dim> &direction,
+                  const std::string            &entry,
+                  VectorType                   &functional) const;
 
   MPI_Comm                                              mpi_communicator;
   ElasticMaterial                                       elastic;
@@ -171,6 +185,7 @@ private:
   std::vector<VectorType>     tractions;
   std::vector<double>         loaded_areas;
   std::vector<bool>           displacement_load;
+  std::vector<VectorType>     measures;
 };
 } // namespace ljcz
 

@@ -40,6 +40,21 @@ template <int dim> struct TractionCondition
 };
 
 /**
+ * A linear measure of the displacement field: (u(second) - u(first)) . direction, each
+ * point value taken in the cell that contains the point. A crack-mouth opening (CMOD)
+ * or any other opening between two points; path following can prescribe its growth.
+ */
+template <int dim> struct PointMeasure
+{
+  /// Its history.csv column.
+  std::string name;
+  /// Where the user defined it (a prm subsection), for error messages.
+  std::string            entry;
+  dealii::Point<dim>     first, second;
+  dealii::Tensor<1, dim> direction;
+};
+
+/**
  * What a scene hands to the solver besides the mesh: which interior faces
  * are cohesive (all others are bonded), the boundary conditions and the
  * number of independent load factors (one per loading stage).
@@ -56,6 +71,9 @@ template <int dim> struct ModelDescription
   unsigned int                         n_loads = 1;
   /// Names of the load factors, for the history columns (e.g. "normal", "shear").
   std::vector<std::string> load_names;
+
+  /// Measures recorded in history.csv and available to path following.
+  std::vector<PointMeasure<dim>> measures;
 
   /// Out-of-plane thickness in 2D (m); reported forces and energies are per this thickness.
   double thickness = 1.;

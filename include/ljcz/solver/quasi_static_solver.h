@@ -128,8 +128,9 @@ private:
   {
     /// The stage's load factor is prescribed.
     displacement,
-    /// The opening (or slip) of the widest-open (most slipped) intact point grows by
-    /// the increment: indirect displacement control.
+    /// A linear measure of the displacement grows by the increment: the opening (or
+    /// slip) of the widest-open (most slipped) intact point, or a two-point measure
+    /// (indirect displacement control).
     opening,
     /// The energy released, (Q0 dP - P0 dQ) / 2 (Gutierrez 2004), equals the increment.
     dissipation,
@@ -143,15 +144,14 @@ private:
     Control control   = Control::displacement;
     double  increment = 0.;
     /// The load factor that is an unknown of the step (its constraint is g).
-    unsigned int           bordered_load = 0;
-    double                 target_force  = 0.;
-    unsigned int           point         = 0;
-    double                 start_opening = 0.;
-    dealii::Tensor<1, dim> direction;
+    unsigned int bordered_load = 0;
+    double       target_force  = 0.;
     /// Per load factor, its displacement-like and force-like value at the step start.
     std::vector<double> start_P, start_Q;
-    VectorType          opening_gradient;
-    std::vector<double> opening_load_weights;
+    /// The controlled measure a . x + b . lambda and its value at the step start.
+    VectorType          measure_gradient;
+    std::vector<double> measure_load_weights;
+    double              start_measure = 0.;
   };
 
   bool
@@ -211,6 +211,10 @@ private:
   double
   residual_norm() const;
 
+  /// a . x + b . lambda at the current state.
+  double
+  linear_value(const VectorType &a, const std::vector<double> &b) const;
+
   System                 &system;
   DGModel<dim>           &dg;
   NewtonParameters        newton;
@@ -225,15 +229,19 @@ private:
   VectorType          x, x_committed, dx;
   std::vector<double> loads, loads_committed;
   std::vector<double> conjugates_committed;
-  bool                tangent_current        = false;
-  double              largest_scale          = 0.;
-  double              last_residual          = 0.;
-  double              increment_displacement = 0.;
-  double              increment_opening      = 0.;
-  double              increment_dissipation  = 0.;
-  Control             control                = Control::displacement;
-  double              fracture_energy_scale  = 0.;
-  double              maximum_increment      = 0.;
+  /// The model's measures (history columns; 'two-point' controls the first) as
+  /// a . x + b . lambda: constant, the measures being linear.
+  std::vector<VectorType>          measure_gradients;
+  std::vector<std::vector<double>> measure_load_weights;
+  bool                             tangent_current        = false;
+  double                           largest_scale          = 0.;
+  double                           last_residual          = 0.;
+  double                           increment_displacement = 0.;
+  double                           increment_opening      = 0.;
+  double                           increment_dissipation  = 0.;
+  Control                          control                = Control::displacement;
+  double                           fracture_energy_scale  = 0.;
+  double                           maximum_increment      = 0.;
 
   StateFigures        figures;
   double              peak       = 0.;

@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <vector>
 
 namespace ljcz
 {
@@ -38,7 +39,7 @@ struct LinearSolverParameters
 /// Entries of subsection "Path following".
 struct PathFollowingParameters
 {
-  /// displacement | opening | slip | dissipation | automatic
+  /// displacement | opening | slip | two-point | dissipation | automatic
   std::string  control                       = "displacement";
   double       initial_increment             = 1e-6;
   double       minimum_increment             = 1e-12;
@@ -52,6 +53,11 @@ struct PathFollowingParameters
   double       stop_force_fraction           = 0.;
   double       energy_tolerance              = 0.05;
   double       loading_velocity              = 1e-8;
+
+  /// Subsection "Two-point measure": recorded in history.csv when First point is set,
+  /// prescribed under control 'two-point'. Coordinates as given (dim checked by the scene).
+  std::string         measure_name = "cmod";
+  std::vector<double> measure_first, measure_second, measure_direction;
 
   static void
   declare_parameters(dealii::ParameterHandler &prm,

@@ -69,6 +69,10 @@ public:
                   VectorType                   &a,
                   std::vector<double>          &b) const;
 
+  /// Measure `measure` of the model (a two-point opening) as a . x + b . loads.
+  void
+  measure_functional(unsigned int measure, VectorType &a, std::vector<double> &b) const;
+
   /// Scale of the forces in equilibrium, for relative residuals: the norm of the
   /// reactions conjugate to the displacement loads plus the applied tractions.
   double
