@@ -8,14 +8,23 @@ Usage: scene_direct_shear.py <ljcz> <prm/direct_shear.prm>
    force (phi = 30 degrees) to the Newton tolerance, whatever the distribution of the
    normal stress, since every point slides (Coulomb). And the fitted friction angle is
    30 degrees, the cohesion ~0.
-2. The shipped series (eleven normal stresses, 20 x 20 cells): every sample finishes;
-   the peak shear stress grows with the normal stress; summary.json's line is the least-
-   squares line of series.csv (1e-9); no sample's average peak exceeds the Mohr-Coulomb
-   envelope of the inputs (2.95 MPa + tan(39) sigma_n), which bounds the average when
-   some points fail before others; the fitted angle and cohesion stay where this version
-   puts them (24.7 degrees, 2.52 MPa, 2 %). The issue asks for the inputs' envelope
-   within 5 %: not met (see the closing notes: the half-edge loading makes the interface
-   fail progressively, as in the paper's CDEM runs, 35 degrees and 2.58 MPa).
+2. The shipped series (eleven normal stresses, 20 x 20 cells, slip control): every sample
+   finishes past its peak, sheared the way it is pushed (peak at a positive shear
+   displacement and force); the peak grows with the normal stress; summary.json's line is
+   the least-squares line of series.csv (1e-9).
+3. The peak does not depend on the control: up to its limit point displacement control
+   follows the one stable path and resolves the peak (it stops at the snap-back behind it).
+   For the lowest and the highest normal stress the two peaks agree within the force
+   change of the steps that bracket each of them (a smooth maximum lies within it).
+   Slip control once sheared the box backwards (the interface slips by Poisson's effect
+   in stage 1, and the most slipped point set the sense): 24.7 degrees, 2.52 MPa.
+4. The fit stays where the model puts it, 34.7 degrees and 2.98 MPa (1 %: the peaks are
+   resolved to about 0.1 %). The inputs' envelope, 2.95 MPa + tan(39) sigma_n, is not the
+   average's: at low normal stress the half-edge loads put the middle of the interface in
+   tension and the ends in extra compression, where friction adds tan(39) x 0.37 MPa at
+   sigma_n = 0 (no tension is left from 0.8 MPa on), while 94-97 % of the cohesion is
+   mobilised at the peak (failure is progressive). The issue's target (the experiment's
+   38.8 degrees and 2.81 MPa within 5 %) is not met; see doc/solver.md, Known limits.
 """
 
 import csv
@@ -61,6 +70,27 @@ def least_squares(points):
     return slope, (sy - slope * sx) / n
 
 
+DISPLACEMENT_CONTROL = """
+subsection Loading
+  set Normal stresses = 0.001e6, 2.1e6
+end
+subsection Path following
+  set Control = displacement
+end
+"""
+
+
+def bracketed_peak(rows, header):
+    """The largest shear force of the shear stage, its shear displacement and the larger
+    force change to the steps either side (None past the last step)."""
+    force = [row[header.index("shear_force")] for row in rows]
+    shear = [row[header.index("shear_displacement")] for row in rows]
+    k = max(range(len(rows)), key=lambda i: abs(force[i]))
+    after = abs(force[k]) - abs(force[k + 1]) if k + 1 < len(rows) else None
+    before = abs(force[k]) - abs(force[k - 1])
+    return force[k], shear[k], None if after is None else max(before, after)
+
+
 def main():
     ljcz, base = sys.argv[1], sys.argv[2]
     checks = t.Checks()
@@ -84,18 +114,38 @@ def main():
             reader = csv.reader(handle)
             checks.check(next(reader) == ["normal_stress", "peak_shear_stress"], "series.csv header")
             points = [(float(a), float(b)) for a, b in reader]
+        slip_peaks = []
+        for i in range(len(points)):
+            _, header, rows = t.read_outputs(os.path.join(output, "sample-%02d" % i))
+            slip_peaks.append(bracketed_peak(rows, header))
+
+        prm, reference = t.write_prm(base, tmp, "displacement-control", DISPLACEMENT_CONTROL)
+        t.run(ljcz, prm)
+        reference_peaks = []
+        for i in range(2):
+            _, header, rows = t.read_outputs(os.path.join(reference, "sample-%02d" % i))
+            reference_peaks.append(bracketed_peak(rows, header))
+
     checks.check(series_summary["converged"], "all samples finished: %s" % series_summary["message"])
     checks.check(len(points) == 11, "%d samples" % len(points))
+    for (s, _), (force, shear, bracket) in zip(points, slip_peaks):
+        checks.check(force > 0. and shear > 0. and bracket is not None,
+                     "sigma_n %.3g MPa: peak %.5g N at shear displacement %.4g m, passed"
+                     % (s / 1e6, force, shear))
     checks.check(all(b[1] > a[1] for a, b in zip(points, points[1:])), "peak grows with the normal stress")
+    for (force, _, bracket), (reference_force, _, reference_bracket), sample in zip(
+            (slip_peaks[0], slip_peaks[-1]), reference_peaks, ("lowest", "highest")):
+        tolerance = bracket + (reference_bracket or 0.)
+        checks.check(reference_bracket is not None and abs(force - reference_force) <= tolerance,
+                     "%s normal stress: peak %.6g N under slip control, %.6g N under displacement "
+                     "control (bracketing %.3g N)" % (sample, force, reference_force, tolerance))
     slope, cohesion = least_squares(points)
     figures = series_summary["figures"]
     angle = math.degrees(math.atan(slope))
     checks.check(abs(figures["friction_angle"]["value"] - angle) <= 1e-9 * angle, "fitted angle %.4f deg" % angle)
     checks.check(abs(figures["cohesion"]["value"] - cohesion) <= 1e-9 * cohesion, "fitted cohesion %.6g Pa" % cohesion)
-    envelope = [2.95e6 + math.tan(math.radians(39.)) * s for s, _ in points]
-    checks.check(all(p[1] <= e for p, e in zip(points, envelope)), "no peak above the inputs' envelope")
-    checks.check(abs(angle - 24.7) <= 0.02 * 24.7, "angle %.2f deg (this version: 24.7)" % angle)
-    checks.check(abs(cohesion - 2.524e6) <= 0.02 * 2.524e6, "cohesion %.4g Pa (this version: 2.52e6)" % cohesion)
+    checks.check(abs(angle - 34.73) <= 0.01 * 34.73, "angle %.2f deg (this version: 34.73)" % angle)
+    checks.check(abs(cohesion - 2.981e6) <= 0.01 * 2.981e6, "cohesion %.4g Pa (this version: 2.981e6)" % cohesion)
     return checks.report()
 
 

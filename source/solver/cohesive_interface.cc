@@ -123,6 +123,8 @@ CohesiveInterface<dim>::initialize(const dealii::Mapping<dim>                   
   stored.assign(weights.size(), 0.);
   damage.assign(weights.size(), 0.);
   jumps.assign(weights.size(), dealii::Tensor<1, dim>());
+  committed_jumps = jumps;
+  reference_jumps = jumps;
   tractions.assign(weights.size(), dealii::Tensor<1, dim>());
   tangents.assign(weights.size(), dealii::Tensor<2, dim>());
   local_values.resize(n_fd);
@@ -134,7 +136,15 @@ template <int dim>
 void
 CohesiveInterface<dim>::commit()
 {
-  committed = trial;
+  committed       = trial;
+  committed_jumps = jumps;
+}
+
+template <int dim>
+void
+CohesiveInterface<dim>::set_reference_jumps()
+{
+  reference_jumps = committed_jumps;
 }
 
 template <int dim>
@@ -220,51 +230,54 @@ CohesiveInterface<dim>::set_first_global_point(const unsigned int offset)
 }
 
 template <int dim>
-std::pair<unsigned int, dealii::Tensor<1, dim>>
+typename CohesiveInterface<dim>::ControlPoint
 CohesiveInterface<dim>::largest_jump(const bool slip, MPI_Comm communicator) const
 {
+  // Measured from the reference and at the committed state: the jump a stage has
+  // produced, whatever the stages before left (compression makes the interface slip
+  // by Poisson's effect, either way), and not a failed trial's.
+  const auto change = [this, slip](const unsigned int p) {
+    dealii::Tensor<1, dim> jump = committed_jumps[p] - reference_jumps[p];
+    if (slip)
+      jump[0] = 0.;
+    else
+      for (unsigned int d = 1; d < dim; ++d)
+        jump[d] = 0.;
+    return jump;
+  };
   const auto measure = [slip](const dealii::Tensor<1, dim> &jump) {
-    if (!slip)
-      return jump[0];
-    double s = 0.;
-    for (unsigned int d = 1; d < dim; ++d)
-      s += jump[d] * jump[d];
-    return std::sqrt(s);
+    return slip ? jump.norm() : jump[0];
   };
   double       largest = -std::numeric_limits<double>::max();
   unsigned int where   = dealii::numbers::invalid_unsigned_int;
   for (unsigned int p = 0; p < weights.size(); ++p)
-    if (!trial[p].broken && measure(jumps[p]) > largest)
+    if (!committed[p].broken && measure(change(p)) > largest)
       {
-        largest = measure(jumps[p]);
+        largest = measure(change(p));
         where   = global_offset + p;
       }
-  const double overall = dealii::Utilities::MPI::max(largest, communicator);
+  ControlPoint result;
+  result.since_reference = dealii::Utilities::MPI::max(largest, communicator);
   // Ties (a uniform interface): the lowest global number wins, on every rank alike.
-  const unsigned int chosen = dealii::Utilities::MPI::min(
-      largest == overall ? where : dealii::numbers::invalid_unsigned_int, communicator);
-
-  dealii::Tensor<1, dim> direction;
-  if (chosen == dealii::numbers::invalid_unsigned_int)
-    return {chosen, direction};
-  if (chosen >= global_offset && chosen < global_offset + weights.size())
+  result.point = dealii::Utilities::MPI::min(
+      largest == result.since_reference ? where : dealii::numbers::invalid_unsigned_int,
+      communicator);
+  if (result.point == dealii::numbers::invalid_unsigned_int)
+    return result;
+  double committed_jump = 0.;
+  if (result.point >= global_offset && result.point < global_offset + weights.size())
     {
-      const dealii::Tensor<1, dim> &jump = jumps[chosen - global_offset];
-      if (!slip)
-        direction[0] = 1.;
+      const unsigned int p = result.point - global_offset;
+      if (!slip || change(p).norm() == 0.)
+        result.direction[slip ? 1 : 0] = 1.;
       else
-        {
-          for (unsigned int d = 1; d < dim; ++d)
-            direction[d] = jump[d];
-          if (direction.norm() > 0.)
-            direction /= direction.norm();
-          else
-            direction[1] = 1.;
-        }
+        result.direction = change(p) / change(p).norm();
+      committed_jump = committed_jumps[p] * result.direction;
     }
   for (unsigned int d = 0; d < dim; ++d)
-    direction[d] = dealii::Utilities::MPI::sum(direction[d], communicator);
-  return {chosen, direction};
+    result.direction[d] = dealii::Utilities::MPI::sum(result.direction[d], communicator);
+  result.committed_jump = dealii::Utilities::MPI::sum(committed_jump, communicator);
+  return result;
 }
 
 template <int dim>

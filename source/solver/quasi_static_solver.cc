@@ -494,13 +494,21 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
   last_slope    = 0.;
   figures.force = dg.is_displacement_load(k) ? conjugates_committed[k] * thickness
                                              : loads_committed[k] * dg.traction_area(k) * thickness;
-  control = choice == "opening" || choice == "slip" ? Control::opening : Control::displacement;
+  // Every control starts under displacement control: up to the first limit point it
+  // follows the one stable path and resolves the peak. A single point's jump cannot stand
+  // in for the load before the failure has chosen it: early in a stage the largest jumps
+  // are those the bulk and friction make near the supports, whose sense need not follow
+  // the load (the most slipped point of the sheared box moves the same way under either
+  // sense of push).
+  const bool indirect = choice == "opening" || choice == "slip";
+  control             = Control::displacement;
   AssertThrow(stage.servo_load == dealii::numbers::invalid_unsigned_int ||
                   (stage.servo_load < loads.size() && stage.servo_load != k &&
                    dg.is_displacement_load(stage.servo_load)),
               dealii::ExcMessage("internal: a servo needs another, displacement load"));
   unsigned int cutbacks   = 0;
   const double start_load = loads_committed[k];
+  dg.interface().set_reference_jumps();
   pcout << "Stage '" << stage.name << "' (control: " << choice << ")" << std::endl;
 
   while (true)
@@ -552,21 +560,24 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
       else if (control == Control::opening)
         {
           const auto widest = dg.interface().largest_jump(choice == "slip", dg.communicator());
-          if (widest.first == dealii::numbers::invalid_unsigned_int)
+          if (widest.point == dealii::numbers::invalid_unsigned_int)
             control = constraint.control = Control::displacement;
+          // Until the stage has opened or slipped a point, no point and no sense of the
+          // jump says which way the stage loads: one step under displacement control.
+          else if (!(widest.since_reference > 0.))
+            constraint.control = Control::displacement;
           else
             {
-              constraint.point     = widest.first;
-              constraint.direction = widest.second;
-              constraint.start_opening =
-                  dg.interface().jump_along(widest.first, widest.second, dg.communicator());
-              constraint.increment = increment_opening;
+              constraint.point         = widest.point;
+              constraint.direction     = widest.direction;
+              constraint.start_opening = widest.committed_jump;
+              constraint.increment     = increment_opening;
               system.jump_functional(constraint.point,
                                      constraint.direction,
                                      constraint.opening_gradient,
                                      constraint.opening_load_weights);
             }
-          if (control == Control::displacement)
+          if (constraint.control == Control::displacement)
             constraint.increment =
                 direction * std::min(increment_displacement, std::abs(remaining));
         }
@@ -656,11 +667,18 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
           else if (iterations > stepping.target_iterations)
             increment = std::max(0.6 * increment, smallest);
 
-          // Automatic switching: to the dissipation constraint once the faces dissipate,
-          // back to displacement control when, well past the peak, the response
-          // hardens again without dissipating (reloading, contact).
-          if (may_dissipate && control != Control::dissipation &&
-              figures.dissipation_cohesive > dissipated && step_release > 0.)
+          // Automatic switching: to the path constraint once the faces dissipate (the
+          // failure has begun where it will run), back to displacement control when, well
+          // past the peak, the response hardens again without dissipating (reloading,
+          // contact).
+          if (indirect && control == Control::displacement &&
+              figures.dissipation_cohesive > dissipated)
+            {
+              control = Control::opening;
+              pcout << "    switching to " << choice << " control" << std::endl;
+            }
+          else if (may_dissipate && control != Control::dissipation &&
+                   figures.dissipation_cohesive > dissipated && step_release > 0.)
             {
               control = Control::dissipation;
               increment_dissipation =
@@ -682,8 +700,14 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
         }
 
       // Failed: back to the last converged state, halve the step. Under displacement
-      // control near a limit point the dissipation constraint can take over.
+      // control near a limit point the path constraint can take over.
       restore();
+      if (indirect && control == Control::displacement)
+        {
+          control = Control::opening;
+          pcout << "    switching to " << choice << " control at a limit point" << std::endl;
+          continue;
+        }
       if (may_dissipate && control == Control::displacement && step_release > 0.)
         {
           control               = Control::dissipation;
@@ -694,7 +718,7 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
                 << scientific(increment_dissipation, 3) << " J" << std::endl;
           continue;
         }
-      double &increment = increment_of(control);
+      double &increment = increment_of(constraint.control);
       increment *= 0.5;
       ++cutbacks;
       pcout << "    Newton did not converge (|R| = " << scientific(last_residual, 2)

@@ -83,13 +83,14 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
                     Patterns::Selection("displacement|opening|slip|dissipation|automatic"),
                     "The constraint that fixes each load step, the load factor being an unknown "
                     "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
-                    "opening of the widest-open intact cohesive point grow by the increment "
-                    "(indirect displacement control, passes snap-backs); 'slip' the same with the "
-                    "slip of the most slipped point (shear tests); 'dissipation' starts "
-                    "under displacement control and, once the faces dissipate, prescribes the "
-                    "energy each step releases (Gutierrez 2004; Verhoosel, Remmers and Gutierrez "
-                    "2009); 'automatic' does the same and returns to displacement control when "
-                    "the response hardens.");
+                    "opening of the intact cohesive point the stage has opened most grow by the "
+                    "increment (indirect displacement control, passes snap-backs); 'slip' the same "
+                    "with the slip of the point the stage has slipped most (shear tests); "
+                    "'dissipation' prescribes the energy each step releases (Gutierrez 2004; "
+                    "Verhoosel, Remmers and Gutierrez 2009); 'automatic' does the same and returns "
+                    "to displacement control when the response hardens. Each starts under "
+                    "displacement control and takes over once the faces dissipate or at a limit "
+                    "point.");
   prm.declare_entry("Initial increment",
                     initial_increment,
                     Patterns::Double(0.),

@@ -4,6 +4,7 @@
 #include <ljcz/laws/cohesive_law.h>
 
 #include <deal.II/base/quadrature.h>
+#include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/full_matrix.h>
@@ -139,10 +140,24 @@ public:
     return global_offset;
   }
 
-  /// The intact point that has opened (`slip` false) or slipped (`slip` true) most at
-  /// the last evaluated state, over all ranks: its global number and the local
-  /// direction of that jump (unit; invalid_unsigned_int if no point is intact).
-  std::pair<unsigned int, dealii::Tensor<1, dim>>
+  /// The committed jumps become the reference that largest_jump() measures from (the
+  /// start of a load stage).
+  void
+  set_reference_jumps();
+
+  /// The intact point whose committed jump has opened (`slip` false) or slipped (`slip`
+  /// true) most since set_reference_jumps(), over all ranks.
+  struct ControlPoint
+  {
+    /// Global number, invalid_unsigned_int if no point is intact.
+    unsigned int point = dealii::numbers::invalid_unsigned_int;
+    /// Local unit direction of that opening or slip.
+    dealii::Tensor<1, dim> direction;
+    /// The opening or slip since the reference, and the committed jump along `direction`.
+    double since_reference = 0.;
+    double committed_jump  = 0.;
+  };
+  ControlPoint
   largest_jump(bool slip, MPI_Comm communicator) const;
 
   /// The jump of global point `point` along the local `direction`, on every rank.
@@ -236,6 +251,8 @@ private:
   std::vector<double>                 stored;
   std::vector<double>                 damage;
   std::vector<dealii::Tensor<1, dim>> jumps;
+  std::vector<dealii::Tensor<1, dim>> committed_jumps;
+  std::vector<dealii::Tensor<1, dim>> reference_jumps;
   std::vector<dealii::Tensor<1, dim>> tractions;
   std::vector<dealii::Tensor<2, dim>> tangents;
 

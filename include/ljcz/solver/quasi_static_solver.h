@@ -128,8 +128,8 @@ private:
   {
     /// The stage's load factor is prescribed.
     displacement,
-    /// The opening (or slip) of the widest-open (most slipped) intact point grows by
-    /// the increment: indirect displacement control.
+    /// The opening (or slip) of the intact point the stage has opened (slipped) most
+    /// grows by the increment: indirect displacement control.
     opening,
     /// The energy released, (Q0 dP - P0 dQ) / 2 (Gutierrez 2004), equals the increment.
     dissipation,
