@@ -4,6 +4,7 @@
 #include <ljcz/laws/cohesive_law.h>
 
 #include <deal.II/base/quadrature.h>
+#include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/full_matrix.h>
@@ -139,10 +140,23 @@ public:
     return global_offset;
   }
 
-  /// The intact point that has opened (`slip` false) or slipped (`slip` true) most at
-  /// the last evaluated state, over all ranks: its global number and the local
-  /// direction of that jump (unit; invalid_unsigned_int if no point is intact).
-  std::pair<unsigned int, dealii::Tensor<1, dim>>
+  /// The committed jumps become the reference that largest_jump() measures from (the
+  /// start of a load stage).
+  void
+  set_reference_jumps();
+
+  /// The intact point whose committed jump has opened (`slip` false) or slipped (`slip`
+  /// true) most since set_reference_jumps(), over all ranks.
+  struct ControlPoint
+  {
+    /// Global number, invalid_unsigned_int if no point is intact.
+    unsigned int point = dealii::numbers::invalid_unsigned_int;
+    /// Local unit direction of that opening or slip.
+    dealii::Tensor<1, dim> direction;
+    /// The opening or slip since the reference.
+    double since_reference = 0.;
+  };
+  ControlPoint
   largest_jump(bool slip, MPI_Comm communicator) const;
 
   /// Per-point data of the last evaluated state, for output.
@@ -230,6 +244,8 @@ private:
   std::vector<double>                 stored;
   std::vector<double>                 damage;
   std::vector<dealii::Tensor<1, dim>> jumps;
+  std::vector<dealii::Tensor<1, dim>> committed_jumps;
+  std::vector<dealii::Tensor<1, dim>> reference_jumps;
   std::vector<dealii::Tensor<1, dim>> tractions;
   std::vector<dealii::Tensor<2, dim>> tangents;
 

@@ -129,8 +129,8 @@ private:
     /// The stage's load factor is prescribed.
     displacement,
     /// A linear measure of the displacement grows by the increment: the opening (or
-    /// slip) of the widest-open (most slipped) intact point, or a two-point measure
-    /// (indirect displacement control).
+    /// slip) of the intact point the stage has opened (slipped) most, or a two-point
+    /// measure (indirect displacement control).
     opening,
     /// The energy released, (Q0 dP - P0 dQ) / 2 (Gutierrez 2004), equals the increment.
     dissipation,
