@@ -8,7 +8,8 @@
 - The residual history of one step through the peak (Nonlinear solver/Verbose), to show
   the quadratic convergence of Newton with the consistent tangent.
 - Displacement control against automatic path following (dissipation constraint after
-  the peak): wall times of both (median of 5).
+  the peak) and against indirect control on a CMOD (a two-point opening across the
+  interface): wall times (median of 5).
 Writes results/mode_I_speed.json and results/mode_I_newton_convergence.png.
 """
 
@@ -36,11 +37,16 @@ def timed(prm, tmp, name, ranks=1):
 def main():
     base = open(os.path.join(b.ROOT, "prm", "mode_I.prm")).read()
     automatic = base + "\nsubsection Path following\n set Control = automatic\nend\n"
+    # The opening between cell centres 5 mm below and above the interface.
+    cmod = base + ("\nsubsection Path following\n set Control = two-point\n"
+                   " subsection Two-point measure\n  set First point = 0.055, 0.095\n"
+                   "  set Second point = 0.055, 0.105\n end\nend\n")
     results = {}
     with tempfile.TemporaryDirectory(prefix="ljcz-speed-") as tmp:
         results["displacement_1_rank"] = timed(base, tmp, "np1")
         results["displacement_2_ranks"] = timed(base, tmp, "np2", 2)
         results["automatic_1_rank"] = timed(automatic, tmp, "auto")
+        results["two_point_1_rank"] = timed(cmod, tmp, "cmod")
 
         # Residual history of every step; keep the step with the most iterations near the peak.
         _, _, out = b.run(base + "\nsubsection Nonlinear solver\n set Verbose = true\nend\n", tmp, "verbose")
@@ -69,6 +75,13 @@ def main():
     results["automatic_over_displacement_run_seconds"] = ratio
     results["automatic_over_displacement_process_seconds"] = ratio_process
     print("automatic / displacement control: %.2f (run), %.2f (process)" % (ratio, ratio_process))
+    for clock in ("run", "process"):
+        results["two_point_over_displacement_%s_seconds" % clock] = (
+            results["two_point_1_rank"][clock + "_seconds"] /
+            results["displacement_1_rank"][clock + "_seconds"])
+    print("two-point (CMOD) / displacement control: %.2f (run), %.2f (process)"
+          % (results["two_point_over_displacement_run_seconds"],
+             results["two_point_over_displacement_process_seconds"]))
     print("residual / scale of the longest step:", " ".join("%.1e" % v for v in longest))
     b.write_json("mode_I_speed.json", results)
 
