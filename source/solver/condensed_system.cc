@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace ljcz
 {
@@ -239,6 +240,23 @@ CondensedSystem<dim>::compute_schur_complement()
           }
       }
 
+  // Rank 0 needs the direction of every dof to find the rigid translations.
+  std::vector<int> local_directions;
+  {
+    const auto                                  &fe = dg.finite_element();
+    std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dg.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(cell_dofs);
+          for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+            local_directions.insert(
+                local_directions.end(),
+                {int(cell_dofs[i]), int(fe.system_to_component_index(i).first)});
+        }
+  }
+  const std::vector<int> directions = gather_to_root(comm, local_directions);
+
   const unsigned int  n_c = interface_dofs.size();
   const unsigned int  n_s = n_c + n_loads;
   std::vector<double> schur;
@@ -290,6 +308,8 @@ CondensedSystem<dim>::compute_schur_complement()
   n_free = dealii::Utilities::MPI::broadcast(comm, n_free, 0);
   schur  = mumps.factorize(n_free + n_loads, m_rows, m_columns, m_values, schur_variables);
   schur.resize(n_s * n_s);
+  if (rank == 0)
+    restore_translation_kernel(schur, directions);
   MPI_Bcast(schur.data(), schur.size(), MPI_DOUBLE, 0, comm);
 
   S_cc.reinit(n_c, n_c);
@@ -307,6 +327,96 @@ CondensedSystem<dim>::compute_schur_complement()
           S_ll(i - n_c, j - n_c) = value;
       }
   S_norm = S_cc.linfty_norm();
+}
+
+template <int dim>
+void
+CondensedSystem<dim>::restore_translation_kernel(std::vector<double>    &schur,
+                                                 const std::vector<int> &packed_directions) const
+{
+  // The reduced bulk inherits the exact translation kernel of the bulk matrix
+  // (DGModel::restore_translation_kernel) only to the round-off of the elimination, which
+  // grows with the mesh as the assembly's did: restore it for every translation the
+  // condensed unknowns can take.
+  const unsigned int n_dofs = dg.dof_handler().n_dofs();
+  std::vector<int>   direction(n_dofs);
+  for (unsigned int k = 0; k < packed_directions.size(); k += 2)
+    direction[packed_directions[k]] = packed_directions[k + 1];
+
+  // Bodies: dofs coupled through the bulk matrix (cells and bonded faces, not cohesive ones).
+  std::vector<unsigned int> parent(n_dofs);
+  std::iota(parent.begin(), parent.end(), 0u);
+  const auto body = [&parent](unsigned int i) {
+    while (parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (unsigned int e = 0; e < bulk_rows.size(); ++e)
+    parent[body(bulk_rows[e])] = body(bulk_columns[e]);
+
+  // The translation of a body along a direction is a state of the unknowns if the
+  // prescribed dofs it moves all move with one load, by one value, and that load moves
+  // nothing else; with none prescribed it is a free (zero-energy) motion.
+  struct Translation
+  {
+    int          load       = -1;
+    double       value      = 1.;
+    unsigned int n_moved    = 0;
+    bool         admissible = true;
+  };
+  std::map<std::pair<unsigned int, int>, Translation> translations;
+  std::vector<unsigned int>                           moved_by_load(n_loads, 0);
+  for (const ConstrainedDof &dof : all_constrained)
+    {
+      Translation &translation = translations[{body(dof.index), direction[dof.index]}];
+      if (dof.value == 0.)
+        translation.admissible = false;
+      else
+        {
+          ++moved_by_load[dof.load];
+          ++translation.n_moved;
+          if (translation.load < 0)
+            {
+              translation.load  = dof.load;
+              translation.value = dof.value;
+            }
+          translation.admissible &=
+              translation.load == int(dof.load) && translation.value == dof.value;
+        }
+    }
+
+  // Per Schur variable (interface dofs, then loads): its translation and weight in it.
+  const unsigned int               n_c = interface_dofs.size(), n_s = n_c + n_loads;
+  std::vector<const Translation *> member(n_s, nullptr);
+  std::vector<double>              weight(n_s, 0.);
+  for (unsigned int c = 0; c < n_c; ++c)
+    {
+      const Translation &translation =
+          translations[{body(interface_dofs[c]), direction[interface_dofs[c]]}];
+      if (translation.admissible &&
+          (translation.load < 0 || translation.n_moved == moved_by_load[translation.load]))
+        {
+          member[c] = &translation;
+          weight[c] = translation.value;
+          if (translation.load >= 0)
+            {
+              member[n_c + translation.load] = &translation;
+              weight[n_c + translation.load] = 1.;
+            }
+        }
+    }
+
+  // The dense entries span too many magnitudes for one grid: close each row on its
+  // diagonal from a sum in extended precision, to half an ulp.
+  for (unsigned int i = 0; i < n_s; ++i)
+    if (member[i] != nullptr)
+      {
+        long double off_diagonal = 0.;
+        for (unsigned int j = 0; j < n_s; ++j)
+          if (j != i && member[j] == member[i])
+            off_diagonal += static_cast<long double>(schur[i * n_s + j]) * weight[j];
+        schur[i * n_s + i] = double(-off_diagonal / weight[i]);
+      }
 }
 
 template <int dim>

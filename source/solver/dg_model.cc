@@ -9,6 +9,9 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
 
+#include <Epetra_CrsMatrix.h>
+
+#include <cmath>
 #include <map>
 
 namespace ljcz
@@ -221,6 +224,68 @@ DGModel<dim>::assemble_bulk_matrix()
       bulk.add(fiv.get_interface_dof_indices(), face_matrix);
     }
   bulk.compress(dealii::VectorOperation::add);
+  restore_translation_kernel();
+}
+
+template <int dim>
+void
+DGModel<dim>::restore_translation_kernel()
+{
+  // Rigid translations are in the kernel of the elastic operator, but rounded entries
+  // leave each row sum a few ulps off zero, alike in every cell of a regular mesh: a
+  // block of N cells translated rigidly then meets a spurious stiffness of N such
+  // errors (on the 128 x 256 peer bar 2e-10 of reaction per unit displacement), which
+  // enters every reaction and elastic energy. On a grid of 2^-53 of the largest row
+  // sum of magnitudes every partial row sum is exact, so the diagonal can close each
+  // component block's row sum to exactly zero; the grid moves no entry by more than an
+  // ulp of that largest row sum.
+  std::vector<unsigned int>                    component(relevant.n_elements());
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  for (const auto &cell : dofs.active_cell_iterators())
+    if (!cell->is_artificial())
+      {
+        cell->get_dof_indices(cell_dofs);
+        for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+          component[relevant.index_within_set(cell_dofs[i])] =
+              fe.system_to_component_index(i).first;
+      }
+  const auto component_of = [&](const dealii::types::global_dof_index index) {
+    return component[relevant.index_within_set(index)];
+  };
+
+  int exponent = 0;
+  std::frexp(bulk.linfty_norm(), &exponent);
+  const double quantum = std::ldexp(1., exponent - 53);
+
+  // Epetra's row views: deal.II's matrix iterators copy every row.
+  const Epetra_CrsMatrix                      &matrix = bulk.trilinos_matrix();
+  std::vector<dealii::types::global_dof_index> columns;
+  std::vector<double>                          values;
+  for (int local_row = 0; local_row < matrix.NumMyRows(); ++local_row)
+    {
+      int     n_entries   = 0;
+      double *row_values  = nullptr;
+      int    *row_columns = nullptr;
+      matrix.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
+      const dealii::types::global_dof_index row = matrix.RowMap().GID(local_row);
+      columns.resize(n_entries);
+      values.resize(n_entries);
+      double       off_diagonal = 0.;
+      unsigned int diagonal     = n_entries;
+      for (int k = 0; k < n_entries; ++k)
+        {
+          columns[k] = matrix.ColMap().GID(row_columns[k]);
+          values[k]  = std::nearbyint(row_values[k] / quantum) * quantum;
+          if (columns[k] == row)
+            diagonal = k;
+          else if (component_of(columns[k]) == component_of(row))
+            off_diagonal += values[k];
+        }
+      AssertThrow(diagonal < columns.size(), dealii::ExcInternalError());
+      values[diagonal] = -off_diagonal;
+      bulk.set(row, n_entries, columns.data(), values.data());
+    }
+  bulk.compress(dealii::VectorOperation::insert);
 }
 
 template <int dim>

@@ -1,5 +1,8 @@
 #include <ljcz/solver/sparse_system.h>
 
+#include <Epetra_CrsMatrix.h>
+
+#include <cmath>
 #include <limits>
 
 namespace ljcz
@@ -30,7 +33,27 @@ SparseSystem<dim>::SparseSystem(DGModel<dim> &model, const std::string &amesos_s
   for (const ConstrainedDof &dof : dg.constrained_dofs())
     prescribed_rows.push_back(dof.index);
   tangent.reinit(dg.bulk_matrix());
-  bulk_norm = dg.bulk_matrix().linfty_norm();
+
+  // Row sums of magnitudes, for the round-off floor (Epetra's row views: deal.II's
+  // matrix iterators copy every row).
+  dg.initialize_vector(row_magnitudes);
+  dg.initialize_vector(rounding);
+  const Epetra_CrsMatrix &matrix = dg.bulk_matrix().trilinos_matrix();
+  for (int local_row = 0; local_row < matrix.NumMyRows(); ++local_row)
+    {
+      int     n_entries   = 0;
+      double *row_values  = nullptr;
+      int    *row_columns = nullptr;
+      matrix.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
+      double magnitude = 0.;
+      for (int k = 0; k < n_entries; ++k)
+        magnitude += std::abs(row_values[k]);
+      row_magnitudes[matrix.RowMap().GID(local_row)] = magnitude;
+    }
+  for (const ConstrainedDof &dof : dg.constrained_dofs())
+    row_magnitudes[dof.index] = 0.;
+  row_magnitudes.compress(dealii::VectorOperation::insert);
+  row_length = matrix.GlobalMaxNumEntries();
 }
 
 template <int dim>
@@ -52,7 +75,14 @@ SparseSystem<dim>::evaluate(const VectorType          &x,
     if (dg.is_displacement_load(k))
       u.add(loads[k], dg.lift(k));
   u_ghosted = u;
-  floor     = 100. * std::numeric_limits<double>::epsilon() * bulk_norm * u.linfty_norm();
+  // Row i of K u carries a rounding error of about sqrt(n) eps sum_j |K_ij u_j|, n its
+  // entries, which for a smooth u is sum_j |K_ij| |u_i|; the l2 norm of R adds them over
+  // all free rows, so it grows with the square root of the dofs, as a bound on one entry
+  // does not (that stalled Newton after separation on the 128 x 256 peer bar).
+  rounding = u;
+  rounding.scale(row_magnitudes);
+  floor =
+      std::sqrt(double(row_length)) * std::numeric_limits<double>::epsilon() * rounding.l2_norm();
 
   if (with_tangent)
     tangent.copy_from(dg.bulk_matrix());

@@ -69,7 +69,7 @@ struct BilinearEnvelope
   breaks(const double dn_plus, const double s) const
   {
     const double xn = dn_plus / cutoff_opening, xs = s / cutoff_slip;
-    return xn * xn + xs * xs >= 1.;
+    return xn * xn + xs * xs >= 1. - break_margin;
   }
 };
 

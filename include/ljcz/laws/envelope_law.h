@@ -17,6 +17,16 @@ struct Branch
 };
 
 /**
+ * Relative margin of the breakage criteria (the squared distance measure against its
+ * cut-off): a point breaks when it reaches the cut-off to within the round-off of the
+ * solved openings (1e-13 to 1e-11 of them). A state that meets the cut-off exactly, as a
+ * uniform bar does at the end of its softening branch, would otherwise break at points
+ * chosen by round-off, differently for each linear solver; the traction given up is at
+ * most this fraction of the strength.
+ */
+inline constexpr double break_margin = 1e-9;
+
+/**
  * The irreversibility, breakage, contact and friction rules shared by every
  * law whose potential separates into a normal and a shear curve
  * (lj-cohesive-law.md sections 5-9). A law only supplies its virgin curves

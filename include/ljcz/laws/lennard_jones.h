@@ -120,7 +120,8 @@ struct LennardJonesEnvelope
   breaks(const double dn_plus, const double s) const
   {
     const double xn = LennardJonesPotential::r_e + dn_plus / l, xs = s / l;
-    return xn * xn + xs * xs >= LennardJonesPotential::r_d * LennardJonesPotential::r_d;
+    return xn * xn + xs * xs >=
+           (1. - break_margin) * LennardJonesPotential::r_d * LennardJonesPotential::r_d;
   }
 };
 

@@ -103,6 +103,10 @@ private:
   gather_interface();
   void
   compute_schur_complement();
+  /// Rank 0: make the reduced bulk map the rigid translations of its bodies to zero exactly.
+  void
+  restore_translation_kernel(std::vector<double>    &schur,
+                             const std::vector<int> &packed_directions) const;
   void
   prepare_woodbury();
   void

@@ -144,6 +144,8 @@ private:
   void
   assemble_bulk_matrix();
   void
+  restore_translation_kernel();
+  void
   locate_constrained_dofs();
   void
   assemble_traction_loads();

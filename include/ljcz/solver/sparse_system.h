@@ -74,7 +74,7 @@ public:
   double
   force_scale() const;
 
-  /// The smallest residual the arithmetic resolves at the last evaluation:
+  /// The smallest residual (l2 norm) the arithmetic resolves at the last evaluation:
   /// the bulk forces are sums of terms up to |K| |u|, which cancel in equilibrium.
   double
   roundoff_floor() const;
@@ -98,15 +98,17 @@ private:
   DGModel<dim> &dg;
   std::string   solver_name;
 
-  VectorType              u, u_ghosted, cohesive_force, internal_force, r;
+  VectorType u, u_ghosted, cohesive_force, internal_force, r;
+  /// sum_j |K_ij| on the free rows (zero on prescribed ones), and a work vector.
+  VectorType              row_magnitudes, rounding;
+  unsigned int            row_length = 0;
   std::vector<VectorType> q, lifts_ghosted;
   /// g_j . K g_k, the coupling of the prescribed displacements through the tangent.
   std::vector<std::vector<double>> lift_stiffness;
   std::vector<double>              conjugates;
-  double                           scale     = 0.;
-  double                           energy    = 0.;
-  double                           bulk_norm = 0.;
-  double                           floor     = 0.;
+  double                           scale  = 0.;
+  double                           energy = 0.;
+  double                           floor  = 0.;
 
   std::vector<dealii::types::global_dof_index>            prescribed_rows;
   dealii::TrilinosWrappers::SparseMatrix                  tangent;
