@@ -53,7 +53,34 @@ SparseSystem<dim>::SparseSystem(DGModel<dim> &model, const std::string &amesos_s
   for (const ConstrainedDof &dof : dg.constrained_dofs())
     row_magnitudes[dof.index] = 0.;
   row_magnitudes.compress(dealii::VectorOperation::insert);
-  row_length = matrix.GlobalMaxNumEntries();
+}
+
+template <int dim>
+void
+SparseSystem<dim>::bulk_force()
+{
+  // A body translated rigidly by U has K u = 0 in exact arithmetic (the bulk matrix keeps
+  // translations in its kernel exactly), but each double row sum of K_ij u_j rounds by
+  // about eps sum_j |K_ij| U; summed over the rows of a reaction, or weighted by u in the
+  // elastic energy, that noise reached 2e-10 on the 262k-dof peer bar. Summed in extended
+  // precision it falls below the rounding of u itself.
+  const Epetra_CrsMatrix &matrix  = dg.bulk_matrix().trilinos_matrix();
+  const Epetra_Map       &columns = matrix.ColMap();
+  column_values.resize(columns.NumMyElements());
+  for (int c = 0; c < columns.NumMyElements(); ++c)
+    column_values[c] = u_ghosted(columns.GID(c));
+  for (int local_row = 0; local_row < matrix.NumMyRows(); ++local_row)
+    {
+      int     n_entries   = 0;
+      double *row_values  = nullptr;
+      int    *row_columns = nullptr;
+      matrix.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
+      long double sum = 0.;
+      for (int k = 0; k < n_entries; ++k)
+        sum += static_cast<long double>(row_values[k]) * column_values[row_columns[k]];
+      internal_force[matrix.RowMap().GID(local_row)] = static_cast<double>(sum);
+    }
+  internal_force.compress(dealii::VectorOperation::insert);
 }
 
 template <int dim>
@@ -75,14 +102,14 @@ SparseSystem<dim>::evaluate(const VectorType          &x,
     if (dg.is_displacement_load(k))
       u.add(loads[k], dg.lift(k));
   u_ghosted = u;
-  // Row i of K u carries a rounding error of about sqrt(n) eps sum_j |K_ij u_j|, n its
-  // entries, which for a smooth u is sum_j |K_ij| |u_i|; the l2 norm of R adds them over
-  // all free rows, so it grows with the square root of the dofs, as a bound on one entry
-  // does not (that stalled Newton after separation on the 128 x 256 peer bar).
+  // K u is summed exactly enough (bulk_force()), but u itself is rounded: row i of R
+  // cannot be resolved below about eps sum_j |K_ij| |u_j|, for a smooth u sum_j |K_ij|
+  // |u_i|; the l2 norm of R adds them over all free rows, so the floor grows with the
+  // square root of the dofs, as a bound on one entry does not (that stalled Newton after
+  // separation on the 128 x 256 peer bar).
   rounding = u;
   rounding.scale(row_magnitudes);
-  floor =
-      std::sqrt(double(row_length)) * std::numeric_limits<double>::epsilon() * rounding.l2_norm();
+  floor = std::numeric_limits<double>::epsilon() * rounding.l2_norm();
 
   if (with_tangent)
     tangent.copy_from(dg.bulk_matrix());
@@ -99,7 +126,7 @@ SparseSystem<dim>::evaluate(const VectorType          &x,
                           });
   cohesive_force.compress(dealii::VectorOperation::add);
 
-  dg.bulk_matrix().vmult(internal_force, u);
+  bulk_force();
   internal_force += cohesive_force;
 
   r               = internal_force;

@@ -102,10 +102,15 @@ private:
   DGModel<dim> &dg;
   std::string   solver_name;
 
+  /// internal_force = K_bulk u_ghosted, each row summed in extended precision.
+  void
+  bulk_force();
+
   VectorType u, u_ghosted, cohesive_force, internal_force, r;
   /// sum_j |K_ij| on the free rows (zero on prescribed ones), and a work vector.
-  VectorType              row_magnitudes, rounding;
-  unsigned int            row_length = 0;
+  VectorType row_magnitudes, rounding;
+  /// u_ghosted in the local column numbering of the bulk matrix.
+  std::vector<double>     column_values;
   std::vector<VectorType> q, lifts_ghosted;
   /// g_j . K g_k, the coupling of the prescribed displacements through the tangent.
   std::vector<std::vector<double>> lift_stiffness;
