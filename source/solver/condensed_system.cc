@@ -1,8 +1,7 @@
 #include <ljcz/solver/condensed_system.h>
+#include <ljcz/solver/matrix_rows.h>
 
 #include <deal.II/base/mpi.h>
-
-#include <Epetra_CrsMatrix.h>
 
 #include <algorithm>
 #include <cmath>
@@ -200,25 +199,20 @@ CondensedSystem<dim>::compute_schur_complement()
   const auto &bulk = dg.bulk_matrix();
 
   // Rank 0 collects the bulk matrix (global numbering) and the traction loads.
-  // Epetra's row views: deal.II's matrix iterators copy every row and are slow here.
   std::vector<int>        rows, columns;
   std::vector<double>     values;
   const Epetra_CrsMatrix &epetra = bulk.trilinos_matrix();
-  for (int local_row = 0; local_row < epetra.NumMyRows(); ++local_row)
-    {
-      int     n_entries   = 0;
-      double *row_values  = nullptr;
-      int    *row_columns = nullptr;
-      epetra.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
-      const int row = epetra.RowMap().GID(local_row);
-      for (int k = 0; k < n_entries; ++k)
-        if (row_values[k] != 0.)
-          {
-            rows.push_back(row);
-            columns.push_back(epetra.ColMap().GID(row_columns[k]));
-            values.push_back(row_values[k]);
-          }
-    }
+  for_each_owned_row(
+      epetra,
+      [&](const int row, const int n_entries, const double *row_values, const int *row_columns) {
+        for (int k = 0; k < n_entries; ++k)
+          if (row_values[k] != 0.)
+            {
+              rows.push_back(row);
+              columns.push_back(epetra.ColMap().GID(row_columns[k]));
+              values.push_back(row_values[k]);
+            }
+      });
   bulk_rows    = gather_to_root(comm, rows);
   bulk_columns = gather_to_root(comm, columns);
   bulk_values  = gather_to_root(comm, values);

@@ -1,5 +1,6 @@
 #include <ljcz/base/parameter_checks.h>
 #include <ljcz/solver/dg_model.h>
+#include <ljcz/solver/matrix_rows.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -8,8 +9,6 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
-
-#include <Epetra_CrsMatrix.h>
 
 #include <cmath>
 #include <limits>
@@ -261,34 +260,31 @@ DGModel<dim>::restore_translation_kernel()
   std::frexp(bulk.linfty_norm(), &exponent);
   const double quantum = std::ldexp(1., exponent - 53);
 
-  // Epetra's row views: deal.II's matrix iterators copy every row.
   const Epetra_CrsMatrix                      &matrix = bulk.trilinos_matrix();
   std::vector<dealii::types::global_dof_index> columns;
   std::vector<double>                          values;
-  for (int local_row = 0; local_row < matrix.NumMyRows(); ++local_row)
-    {
-      int     n_entries   = 0;
-      double *row_values  = nullptr;
-      int    *row_columns = nullptr;
-      matrix.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
-      const dealii::types::global_dof_index row = matrix.RowMap().GID(local_row);
-      columns.resize(n_entries);
-      values.resize(n_entries);
-      double       off_diagonal = 0.;
-      unsigned int diagonal     = n_entries;
-      for (int k = 0; k < n_entries; ++k)
-        {
-          columns[k] = matrix.ColMap().GID(row_columns[k]);
-          values[k]  = std::nearbyint(row_values[k] / quantum) * quantum;
-          if (columns[k] == row)
-            diagonal = k;
-          else if (component_of(columns[k]) == component_of(row))
-            off_diagonal += values[k];
-        }
-      AssertThrow(diagonal < columns.size(), dealii::ExcInternalError());
-      values[diagonal] = -off_diagonal;
-      bulk.set(row, n_entries, columns.data(), values.data());
-    }
+  for_each_owned_row(matrix,
+                     [&](const dealii::types::global_dof_index row,
+                         const int                             n_entries,
+                         const double                         *row_values,
+                         const int                            *row_columns) {
+                       columns.resize(n_entries);
+                       values.resize(n_entries);
+                       double       off_diagonal = 0.;
+                       unsigned int diagonal     = n_entries;
+                       for (int k = 0; k < n_entries; ++k)
+                         {
+                           columns[k] = matrix.ColMap().GID(row_columns[k]);
+                           values[k]  = std::nearbyint(row_values[k] / quantum) * quantum;
+                           if (columns[k] == row)
+                             diagonal = k;
+                           else if (component_of(columns[k]) == component_of(row))
+                             off_diagonal += values[k];
+                         }
+                       AssertThrow(diagonal < columns.size(), dealii::ExcInternalError());
+                       values[diagonal] = -off_diagonal;
+                       bulk.set(row, n_entries, columns.data(), values.data());
+                     });
   bulk.compress(dealii::VectorOperation::insert);
 }
 

@@ -1,6 +1,5 @@
+#include <ljcz/solver/matrix_rows.h>
 #include <ljcz/solver/sparse_system.h>
-
-#include <Epetra_CrsMatrix.h>
 
 #include <cmath>
 #include <limits>
@@ -34,22 +33,16 @@ SparseSystem<dim>::SparseSystem(DGModel<dim> &model, const std::string &amesos_s
     prescribed_rows.push_back(dof.index);
   tangent.reinit(dg.bulk_matrix());
 
-  // Row sums of magnitudes, for the round-off floor (Epetra's row views: deal.II's
-  // matrix iterators copy every row).
+  // Row sums of magnitudes, for the round-off floor.
   dg.initialize_vector(row_magnitudes);
   dg.initialize_vector(rounding);
-  const Epetra_CrsMatrix &matrix = dg.bulk_matrix().trilinos_matrix();
-  for (int local_row = 0; local_row < matrix.NumMyRows(); ++local_row)
-    {
-      int     n_entries   = 0;
-      double *row_values  = nullptr;
-      int    *row_columns = nullptr;
-      matrix.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
-      double magnitude = 0.;
-      for (int k = 0; k < n_entries; ++k)
-        magnitude += std::abs(row_values[k]);
-      row_magnitudes[matrix.RowMap().GID(local_row)] = magnitude;
-    }
+  for_each_owned_row(dg.bulk_matrix().trilinos_matrix(),
+                     [&](const int row, const int n_entries, const double *values, const int *) {
+                       double magnitude = 0.;
+                       for (int k = 0; k < n_entries; ++k)
+                         magnitude += std::abs(values[k]);
+                       row_magnitudes[row] = magnitude;
+                     });
   for (const ConstrainedDof &dof : dg.constrained_dofs())
     row_magnitudes[dof.index] = 0.;
   row_magnitudes.compress(dealii::VectorOperation::insert);
@@ -69,17 +62,14 @@ SparseSystem<dim>::bulk_force()
   column_values.resize(columns.NumMyElements());
   for (int c = 0; c < columns.NumMyElements(); ++c)
     column_values[c] = u_ghosted(columns.GID(c));
-  for (int local_row = 0; local_row < matrix.NumMyRows(); ++local_row)
-    {
-      int     n_entries   = 0;
-      double *row_values  = nullptr;
-      int    *row_columns = nullptr;
-      matrix.ExtractMyRowView(local_row, n_entries, row_values, row_columns);
-      long double sum = 0.;
-      for (int k = 0; k < n_entries; ++k)
-        sum += static_cast<long double>(row_values[k]) * column_values[row_columns[k]];
-      internal_force[matrix.RowMap().GID(local_row)] = static_cast<double>(sum);
-    }
+  for_each_owned_row(
+      matrix,
+      [&](const int row, const int n_entries, const double *values, const int *row_columns) {
+        long double sum = 0.;
+        for (int k = 0; k < n_entries; ++k)
+          sum += static_cast<long double>(values[k]) * column_values[row_columns[k]];
+        internal_force[row] = static_cast<double>(sum);
+      });
   internal_force.compress(dealii::VectorOperation::insert);
 }
 
