@@ -26,14 +26,7 @@ def compare(checks, label, first, second):
     (_, header, a), (_, _, b) = first, second
     if not checks.check(len(a) == len(b), "%s: %d and %d rows" % (label, len(a), len(b))):
         return
-    worst, where = 0., ""
-    for column, name in enumerate(header):
-        if name == "wall_seconds":
-            continue
-        scale = max(abs(row[column]) for row in a) or 1.
-        difference = max(abs(x[column] - y[column]) for x, y in zip(a, b)) / scale
-        if difference > worst:
-            worst, where = difference, name
+    worst, where = t.largest_relative_difference(header, a, b)
     checks.check(worst <= TOLERANCE, "%s: largest relative difference %.2e (%s)" % (label, worst, where))
 
 

@@ -51,14 +51,7 @@ def main():
 
     _, _, sparse_rows = outputs["sparse direct"]
     checks.check(len(sparse_rows) == len(rows), "same number of steps for both strategies")
-    worst, where = 0., ""
-    for column, name in enumerate(header):
-        if name == "wall_seconds":
-            continue
-        scale = max(abs(row[column]) for row in rows) or 1.
-        difference = max(abs(a[column] - b[column]) for a, b in zip(rows, sparse_rows)) / scale
-        if difference > worst:
-            worst, where = difference, name
+    worst, where = t.largest_relative_difference(header, rows, sparse_rows)
     checks.check(worst <= 1e-10, "condensed vs sparse: largest relative difference %.2e (%s), limit 1e-10"
                  % (worst, where))
     return checks.report()
