@@ -185,6 +185,15 @@ CohesiveInterface<dim>::traction_work(MPI_Comm communicator) const
 }
 
 template <int dim>
+void
+CohesiveInterface<dim>::dissipating_points(std::vector<bool> &flags) const
+{
+  flags.resize(weights.size());
+  for (unsigned int p = 0; p < weights.size(); ++p)
+    flags[p] = trial[p].dissipation_cohesive > committed[p].dissipation_cohesive;
+}
+
+template <int dim>
 bool
 CohesiveInterface<dim>::advances(MPI_Comm communicator) const
 {

@@ -4,6 +4,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -286,8 +287,19 @@ QuasiStaticSolver<dim, System>::newton_step(const LoadStage &stage,
     return value;
   };
 
+  // Per iteration: did any point switch between dissipating and not since the last one?
+  std::vector<bool> dissipating, dissipating_before, switched;
+  branches_cycled = false;
+
   for (unsigned int it = 0;; ++it)
     {
+      dg.interface().dissipating_points(dissipating);
+      unsigned int switches = 0;
+      for (unsigned int p = 0; it > 0 && p < dissipating.size(); ++p)
+        switches += dissipating[p] != dissipating_before[p] ? 1 : 0;
+      switched.push_back(dealii::Utilities::MPI::sum(switches, dg.communicator()) > 0);
+      dissipating_before.swap(dissipating);
+
       last_residual      = residual_norm();
       const double scale = std::max(system.force_scale(), 1e-3 * largest_scale);
       constraint_values();
@@ -314,7 +326,14 @@ QuasiStaticSolver<dim, System>::newton_step(const LoadStage &stage,
           return true;
         }
       if (it == newton.max_iterations)
-        return false;
+        {
+          // Cycling between branches, not slow convergence on one: points still switch
+          // in at least two of the last four iterations.
+          branches_cycled = std::count(switched.end() - std::min<std::size_t>(4, switched.size()),
+                                       switched.end(),
+                                       true) >= 2;
+          return false;
+        }
 
       // Bordered solve, one factorisation: K dx1 = -R and K dx_i = -q_i for every
       // unknown load factor, then their increments from the linearised constraints
@@ -537,6 +556,12 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
               dealii::ExcMessage("internal: a servo needs another, displacement load"));
   unsigned int cutbacks   = 0;
   const double start_load = loads_committed[k];
+  // Failures of a step whose Newton solve cycled between branches, enlargements of its
+  // release (see below), and the release it first cycled at.
+  constexpr unsigned int maximum_enlargements   = 3;
+  unsigned int           cycled_failures        = 0;
+  unsigned int           enlargements           = 0;
+  double                 release_at_first_cycle = 0.;
   dg.interface().set_reference_jumps();
   pcout << "Stage '" << stage.name << "' (control: " << choice << ")" << std::endl;
 
@@ -629,6 +654,7 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
 
       unsigned int iterations = 0;
       bool         converged  = newton_step(stage, constraint, iterations);
+      const bool   cycled     = !converged && branches_cycled;
       if (!converged)
         {
           // Retry with secant tangents in softening before cutting the step back.
@@ -687,6 +713,8 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
       if (converged)
         {
           cutbacks                         = 0;
+          cycled_failures                  = 0;
+          enlargements                     = 0;
           const double        force_before = figures.force;
           const double        dissipated   = figures.dissipation_cohesive;
           std::vector<double> P0, Q0, P1, Q1;
@@ -756,6 +784,41 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
           pcout << "    switching to dissipation control at a limit point, increment "
                 << scientific(increment_dissipation, 3) << " J" << std::endl;
           continue;
+        }
+      // Under the energy constraint, a Newton solve that keeps switching the same points
+      // between loading past their kink and secant unloading may have no solution near the
+      // committed state: with the point unloading the iterate opens it past its history,
+      // with it loading it closes again. Then the point has to snap open, and the step
+      // must contain the energy that releases; cutting the release back only lowers the
+      // residual the iteration stalls at (the snap-back of k0 / (E/h) = 10 in the
+      // stability battery: |R| 1.7e3, 3.9e2, 1.1e2, 38 N at 0.106, 0.053, 0.027 and
+      // 0.013 J, never converging). Near a peak the cycling is often only a step too
+      // long, so the release is cut back once first; if the halved step cycles as well,
+      // the release is doubled from the first one, up to the largest allowed, and only
+      // then cut back further.
+      if (control == Control::dissipation && constraint.control == Control::dissipation)
+        {
+          const double largest = stepping.maximum_dissipation_increment * work_scale();
+          cycled_failures += cycled ? 1 : 0;
+          if (cycled && cycled_failures == 1)
+            release_at_first_cycle = increment_dissipation;
+          else if (cycled && enlargements < maximum_enlargements &&
+                   release_at_first_cycle * std::pow(2., enlargements) < largest)
+            {
+              ++enlargements;
+              increment_dissipation =
+                  std::min(release_at_first_cycle * std::pow(2., enlargements), largest);
+              pcout << "    Newton cycles between loading and unloading branches: enlarging "
+                       "the release to "
+                    << scientific(increment_dissipation, 3) << " J" << std::endl;
+              continue;
+            }
+          else if (enlargements > 0 && enlargements <= maximum_enlargements)
+            {
+              // Enlarging did not help: cut back on from the halved release.
+              increment_dissipation = 0.5 * release_at_first_cycle;
+              enlargements          = maximum_enlargements + 1;
+            }
         }
       double &increment = increment_of(constraint.control);
       increment *= 0.5;

@@ -115,6 +115,12 @@ public:
   bool
   advances(MPI_Comm communicator) const;
 
+  /// Per local point: does the last evaluated state dissipate beyond the committed
+  /// history (the point loads on its envelope past the start of the secant rule, where
+  /// its response has a kink at the committed maximum)?
+  void
+  dissipating_points(std::vector<bool> &flags) const;
+
   /// The integral of traction . jump at the last evaluation, over all ranks: the work
   /// the cohesive forces do on the current displacement, u . f_cohesive.
   double

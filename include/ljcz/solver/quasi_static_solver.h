@@ -242,6 +242,9 @@ private:
   Control                          control                = Control::displacement;
   double                           fracture_energy_scale  = 0.;
   double                           maximum_increment      = 0.;
+  /// Did the last Newton solve that failed keep switching points between dissipating
+  /// (loading past the kink at their history) and not, up to its last iterations?
+  bool branches_cycled = false;
 
   StateFigures        figures;
   double              peak       = 0.;
