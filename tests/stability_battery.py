@@ -5,7 +5,8 @@ Usage: stability_battery.py <ljcz> [table.md]
 
 Every case is the Mode-I block (prm defaults, 10 x 20 cells, h = 0.01 m, E/h = 1e12 Pa/m)
 under automatic path following, with one input pushed to an extreme. Each case must run
-to its end or stop with a clear message (exit 0 or 2, summary.json's message says why),
+to its end (summary.json's message says how it ended; k0/(E/h) = 10 once stopped past its
+limit point, where Newton cycled between the branches of a point at its history's kink),
 and write only finite numbers. Where the physics is known it is checked too: a run that
 separates completely dissipated G x area (1 %); the compressed block carries the force its
 prescribed shortening implies; the rotated block gives the unrotated peak. A table of
@@ -69,6 +70,7 @@ def main():
             summary, header, rows = t.read_outputs(output)
             checks.check(t.all_finite(rows), "%s: finite history" % name)
             checks.check(bool(summary["message"]), "%s: says why it ended: %s" % (name, summary["message"]))
+            checks.check(summary["converged"], "%s: ran to its end: %s" % (name, summary["message"]))
             peaks[name] = summary["peak_traction"]
             if energy is not None and summary["crack_ratio"] == 1.:
                 expected = energy * summary["cohesive_area"]
