@@ -697,7 +697,40 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
       if (converged && control == Control::dissipation &&
           !dg.interface().advances(dg.communicator()))
         converged = false;
-      if (converged && control == Control::displacement && !energy_consistent(stage))
+      // The release (Q0 dP - P0 dQ) / 2 is what a step dissipates only to first order in
+      // the step. Along a branch that reloads nearly linearly it stays about zero, so the
+      // constraint is met only past the next peak, by a step that jumped over it and
+      // dissipated more than any step may release (k0 / (E/h) = 1e3 in the stability
+      // battery, reloading after its first faces broke: 2.7 J in one step for a release
+      // of 0.072 J, at most 0.20 J, and the trapezoidal work missed 2.6 J of it, a quarter
+      // of G x area). Such a step is told by its energies: a step that follows the path
+      // dissipates what it releases up to the first-order error, which its trapezoidal
+      // work balances, while this one dissipated more than the largest release beyond the
+      // energy tolerance and its work misses much of that. It is redone, if it reloaded
+      // under displacement control, which climbs to the next peak and resolves it, else
+      // with half the release.
+      if (converged && control == Control::dissipation)
+        {
+          const double dissipated = trial_dissipation();
+          const double largest    = stepping.maximum_dissipation_increment * work_scale();
+          if (dissipated > (1. + stepping.energy_tolerance) * largest && !energy_consistent(true))
+            {
+              const bool reloaded =
+                  direction * step > 0. && std::abs(trial_force(stage)) > std::abs(figures.force);
+              pcout << "    the step dissipated " << scientific(dissipated, 3)
+                    << " J, more than the largest release " << scientific(largest, 3) << " J"
+                    << std::endl;
+              if (reloaded)
+                {
+                  restore();
+                  control = Control::displacement;
+                  pcout << "    it reloaded: back to displacement control" << std::endl;
+                  continue;
+                }
+              converged = false;
+            }
+        }
+      if (converged && control == Control::displacement && !energy_consistent(false))
         {
           // The trapezoidal work of the step misses the energy it stored and
           // dissipated: the step jumped over structure in the response. (Only
@@ -854,7 +887,7 @@ QuasiStaticSolver<dim, System>::work_scale() const
 
 template <int dim, class System>
 bool
-QuasiStaticSolver<dim, System>::energy_consistent(const LoadStage &stage) const
+QuasiStaticSolver<dim, System>::energy_consistent(const bool of_dissipation) const
 {
   const double thickness = dim == 2 ? dg.description().thickness : 1.;
   double       work      = 0.;
@@ -875,10 +908,10 @@ QuasiStaticSolver<dim, System>::energy_consistent(const LoadStage &stage) const
   const double stored_before = figures.energy_elastic + figures.energy_interface +
                                figures.dissipation_cohesive + figures.dissipation_friction;
   const double change = stored_after - stored_before;
-  (void)stage;
+  const double scale =
+      of_dissipation ? std::abs(trial_dissipation()) : std::max(std::abs(work), std::abs(change));
   return std::abs(work - change) <=
-         stepping.energy_tolerance * std::max(std::abs(work), std::abs(change)) +
-             1e-6 * fracture_energy_scale;
+         stepping.energy_tolerance * scale + 1e-6 * fracture_energy_scale;
 }
 
 template <int dim, class System>
@@ -899,6 +932,16 @@ QuasiStaticSolver<dim, System>::trial_force(const LoadStage &stage) const
   return (dg.is_displacement_load(stage.load) ? system.conjugate(stage.load)
                                               : loads[stage.load] * dg.traction_area(stage.load)) *
          thickness;
+}
+
+template <int dim, class System>
+double
+QuasiStaticSolver<dim, System>::trial_dissipation() const
+{
+  const double          thickness = dim == 2 ? dg.description().thickness : 1.;
+  const InterfaceTotals totals    = dg.interface().totals(dg.communicator());
+  return (totals.dissipation_cohesive + totals.dissipation_friction) * thickness -
+         (figures.dissipation_cohesive + figures.dissipation_friction);
 }
 
 template <int dim, class System>

@@ -192,9 +192,10 @@ private:
   record_step(const LoadStage &stage, unsigned int iterations);
 
   /// Does the trapezoidal work of the step just computed match the change of
-  /// stored and dissipated energy (Path following/Energy tolerance)?
+  /// stored and dissipated energy (Path following/Energy tolerance of the larger of
+  /// the two, or of the step's dissipation if `of_dissipation`)?
   bool
-  energy_consistent(const LoadStage &stage) const;
+  energy_consistent(bool of_dissipation) const;
 
   /// The energy scale of dissipation increments: the external work so far.
   double
@@ -207,6 +208,11 @@ private:
   /// The force column of the state just computed (not yet committed).
   double
   trial_force(const LoadStage &stage) const;
+
+  /// The energy the state just computed dissipated since the last converged one
+  /// (cohesive and friction; per the thickness like the figures).
+  double
+  trial_dissipation() const;
 
   double
   residual_norm() const;
