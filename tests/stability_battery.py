@@ -71,6 +71,11 @@ def main():
             checks.check(t.all_finite(rows), "%s: finite history" % name)
             checks.check(bool(summary["message"]), "%s: says why it ended: %s" % (name, summary["message"]))
             checks.check(summary["converged"], "%s: ran to its end: %s" % (name, summary["message"]))
+            # Steps are held to Path following/Energy tolerance (0.05) of their own energies
+            # (displacement control, and overshooting steps under the energy constraint):
+            # the whole path must keep to it too (k0/(E/h) = 1e3 once reached 0.31).
+            checks.check(summary["energy_balance_error"] <= 0.05, "%s: energy balance error %.2e"
+                         % (name, summary["energy_balance_error"]))
             peaks[name] = summary["peak_traction"]
             if energy is not None and summary["crack_ratio"] == 1.:
                 expected = energy * summary["cohesive_area"]

@@ -145,7 +145,9 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
                     "trapezoidal external work matches "
                     "the change of stored and dissipated energy to this fraction; otherwise it "
                     "is redone with half the increment (this catches steps that jump over a "
-                    "peak) [-]; range > 0.");
+                    "peak). Under dissipation control a step that dissipated more than the "
+                    "largest release (beyond this fraction) and whose work misses this "
+                    "fraction of its dissipation is redone [-]; range > 0.");
   prm.declare_entry("Stop force fraction",
                     "0",
                     Patterns::Double(0., 1.),
