@@ -655,6 +655,8 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
       unsigned int iterations = 0;
       bool         converged  = newton_step(stage, constraint, iterations);
       const bool   cycled     = !converged && branches_cycled;
+      // Why a converged step is turned down (the failure path below says so).
+      std::string rejection;
       if (!converged)
         {
           // Retry with secant tangents in softening before cutting the step back.
@@ -696,7 +698,10 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
       // step that prescribes a release must open the interface further.
       if (converged && control == Control::dissipation &&
           !dg.interface().advances(dg.communicator()))
-        converged = false;
+        {
+          converged = false;
+          rejection = "it does not open the interface further";
+        }
       // The release (Q0 dP - P0 dQ) / 2 is what a step dissipates only to first order in
       // the step. Along a branch that reloads nearly linearly it stays about zero, so the
       // constraint is met only past the next peak, by a step that jumped over it and
@@ -728,6 +733,7 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
                   continue;
                 }
               converged = false;
+              rejection = "it dissipated more than the largest release";
             }
         }
       if (converged && control == Control::displacement && !energy_consistent(false))
@@ -856,8 +862,11 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
       double &increment = increment_of(constraint.control);
       increment *= 0.5;
       ++cutbacks;
-      pcout << "    Newton did not converge (|R| = " << scientific(last_residual, 2)
-            << "): cutting the increment to " << scientific(increment, 3) << std::endl;
+      const std::string failure =
+          rejection.empty() ? "Newton did not converge (|R| = " + scientific(last_residual, 2) + ")"
+                            : "step rejected: " + rejection;
+      pcout << "    " << failure << ": cutting the increment to " << scientific(increment, 3)
+            << std::endl;
       if (control == Control::dissipation && cutbacks >= 4)
         {
           // Near the end of the softening the constraint degenerates (no energy left).
@@ -868,11 +877,12 @@ QuasiStaticSolver<dim, System>::run_stage(const LoadStage &stage)
                                                               : stepping.minimum_increment;
       if (cutbacks > stepping.maximum_cutbacks || increment_of(control) < smallest)
         {
-          stop_message = "Newton did not converge at step " + std::to_string(n_steps + 1) +
-                         " (stage '" + stage.name + "', load factor " +
-                         scientific(loads_committed[k]) + ", residual " +
-                         scientific(last_residual, 2) + ") after " + std::to_string(cutbacks) +
-                         " cutbacks of the increment";
+          stop_message = (rejection.empty() ? "Newton did not converge" : "no step accepted") +
+                         std::string(" at step ") + std::to_string(n_steps + 1) + " (stage '" +
+                         stage.name + "', load factor " + scientific(loads_committed[k]) +
+                         ", residual " + scientific(last_residual, 2) + ") after " +
+                         std::to_string(cutbacks) + " cutbacks of the increment" +
+                         (rejection.empty() ? "" : " (" + rejection + ")");
           return false;
         }
     }
