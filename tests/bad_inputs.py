@@ -11,9 +11,10 @@ value; the output directory named in the prm was not created. One good case must
 
 import os
 import re
-import subprocess
 import sys
 import tempfile
+
+import ljcz_testing as t
 
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
 
@@ -65,10 +66,6 @@ def contains_value(line, value):
     except ValueError:
         return value in line
     return any(float(token) == number for token in NUMBER.findall(line))
-
-
-def run(ljcz, argument, cwd):
-    return subprocess.run([ljcz, argument], cwd=cwd, capture_output=True, text=True, timeout=120)
 
 
 def main():
@@ -126,7 +123,7 @@ def main():
             prm = os.path.join(tmp, "case-%02d.prm" % number)
             with open(prm, "w") as handle:
                 handle.write(make_prm(output, **arguments))
-            result = run(ljcz, prm, tmp)
+            result = t.run(ljcz, prm, timeout=120, cwd=tmp)
             lines = result.stderr.splitlines()
             problems = []
             if result.returncode == 0:
@@ -146,7 +143,7 @@ def main():
         # Missing prm file: nothing may be created at all.
         missing = os.path.join(tmp, "no-such-file.prm")
         before = set(os.listdir(tmp))
-        result = run(ljcz, missing, tmp)
+        result = t.run(ljcz, missing, timeout=120, cwd=tmp)
         problems = []
         if result.returncode == 0:
             problems.append("exit code 0")
@@ -163,7 +160,7 @@ def main():
         prm = os.path.join(tmp, "good.prm")
         with open(prm, "w") as handle:
             handle.write(make_prm(output, lj={"Tensile strength": "2e6", "Shear strength": "1e6"}))
-        result = run(ljcz, prm, tmp)
+        result = t.run(ljcz, prm, timeout=120, cwd=tmp)
         problems = []
         if result.returncode != 0:
             problems.append("exit code %d" % result.returncode)

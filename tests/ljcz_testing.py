@@ -27,15 +27,18 @@ def write_prm(base, directory, name, settings=""):
     return path, output
 
 
-def run(ljcz, prm, ranks=1, timeout=600):
-    """Run ljcz (under mpirun with `ranks` > 1); returns the CompletedProcess."""
+def run(ljcz, prm, ranks=1, timeout=600, cwd=None):
+    """Run ljcz on a prm file (or option) under mpirun with `ranks` > 1, in `cwd`;
+    returns the CompletedProcess."""
     command = [ljcz, prm]
-    env = dict(os.environ)
+    # The tests judge what ljcz writes; without /sys (a chroot) the MPI runtime's hardware
+    # discovery (hwloc) adds its own complaints to stderr.
+    env = dict(os.environ, HWLOC_HIDE_ERRORS="2")
     if ranks > 1:
         command = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(ranks)] + command
         # Containers and CI run as root; Open MPI refuses that unless told.
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    return subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env)
+    return subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env, cwd=cwd)
 
 
 def read_outputs(output):

@@ -15,9 +15,10 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 import tempfile
+
+import ljcz_testing as t
 
 # outputs.md, "The material-point driver": the law.csv columns, in this order.
 COLUMNS = ("step,dn,ds,traction_n,traction_s,k_nn,k_ns,k_sn,k_ss,energy_stored,"
@@ -85,7 +86,7 @@ def main():
         prm = os.path.join(tmp, "material_point.prm")
         with open(prm, "w") as handle:
             handle.write(copy)
-        result = subprocess.run([ljcz, prm], cwd=tmp, capture_output=True, text=True, timeout=300)
+        result = t.run(ljcz, prm, timeout=300, cwd=tmp)
         check(result.returncode == 0, "ljcz exits 0 (stderr: %r)" % result.stderr)
         if result.returncode != 0:
             return 1
