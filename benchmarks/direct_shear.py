@@ -11,9 +11,10 @@ interface tractions at the peak that explain the fit.
   (38.8 deg, 2.81 MPa), the paper's (35 deg, 2.58 MPa) and the inputs' envelope
   (tau_max + tan(phi) sigma_n: 39 deg, 2.95 MPa).
 - Each peak against the experiment's line at its sigma_n.
-- Normal and shear traction along the interface at the first step past the peak, for
-  sigma_n = 0.001 and 1.4 MPa: where the interface is in tension, friction is idle there and
-  acts on extra compression at the ends instead (the mean of max(-T_n, 0) exceeds sigma_n).
+- Normal and shear traction along the interface just past the peak (the first step 0.1 %
+  below it), for sigma_n = 0.001 and 1.4 MPa: where the interface is in tension, friction is
+  idle there and acts on extra compression at the ends instead (the mean of max(-T_n, 0)
+  exceeds sigma_n).
 Writes results/direct_shear.json, results/direct_shear_series.csv,
 results/direct_shear_peak_tractions.csv and results/direct_shear.png.
 """

@@ -65,12 +65,7 @@ CohesiveInterface<dim>::initialize(const dealii::Mapping<dim>                   
   n_fd = 0;
   for (const FaceReference<dim> &face : faces)
     {
-      fiv.reinit(face.cell,
-                 face.face_no,
-                 dealii::numbers::invalid_unsigned_int,
-                 face.neighbor,
-                 face.neighbor_face_no,
-                 dealii::numbers::invalid_unsigned_int);
+      face.reinit(fiv);
       const auto interface_dofs = fiv.get_interface_dof_indices();
 
       std::vector<dealii::types::global_dof_index>     kept;

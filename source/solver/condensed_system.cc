@@ -757,27 +757,6 @@ CondensedSystem<dim>::initialize_vector(VectorType &vector) const
 }
 
 template <int dim>
-const typename CondensedSystem<dim>::VectorType &
-CondensedSystem<dim>::residual() const
-{
-  return r;
-}
-
-template <int dim>
-const typename CondensedSystem<dim>::VectorType &
-CondensedSystem<dim>::load_derivative(const unsigned int load) const
-{
-  return q[load];
-}
-
-template <int dim>
-double
-CondensedSystem<dim>::conjugate(const unsigned int load) const
-{
-  return conjugates[load];
-}
-
-template <int dim>
 void
 CondensedSystem<dim>::conjugate_derivatives(const unsigned int   load,
                                             VectorType          &gradient,
@@ -832,27 +811,6 @@ CondensedSystem<dim>::measure_functional(const unsigned int   measure,
   b.resize(n_loads);
   for (unsigned int k = 0; k < n_loads; ++k)
     b[k] = measure_prescribed(measure, k) - S_ml(measure, k);
-}
-
-template <int dim>
-double
-CondensedSystem<dim>::force_scale() const
-{
-  return scale;
-}
-
-template <int dim>
-double
-CondensedSystem<dim>::roundoff_floor() const
-{
-  return floor;
-}
-
-template <int dim>
-double
-CondensedSystem<dim>::elastic_energy() const
-{
-  return energy;
 }
 
 template <int dim>

@@ -196,12 +196,7 @@ DGModel<dim>::assemble_bulk_matrix()
   std::vector<dealii::Tensor<1, dim>> jumps, tractions;
   for (const FaceReference<dim> &face : bonded_faces)
     {
-      fiv.reinit(face.cell,
-                 face.face_no,
-                 dealii::numbers::invalid_unsigned_int,
-                 face.neighbor,
-                 face.neighbor_face_no,
-                 dealii::numbers::invalid_unsigned_int);
+      face.reinit(fiv);
       const unsigned int n = fiv.n_current_interface_dofs();
       face_matrix.reinit(n, n);
       jumps.resize(n);

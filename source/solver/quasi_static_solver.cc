@@ -288,17 +288,22 @@ QuasiStaticSolver<dim, System>::newton_step(const LoadStage &stage,
   };
 
   // Per iteration: did any point switch between dissipating and not since the last one?
+  // (Only the energy constraint acts on cycling, see run_stage.)
+  const bool        watch_branches = constraint.control == Control::dissipation;
   std::vector<bool> dissipating, dissipating_before, switched;
   branches_cycled = false;
 
   for (unsigned int it = 0;; ++it)
     {
-      dg.interface().dissipating_points(dissipating);
-      unsigned int switches = 0;
-      for (unsigned int p = 0; it > 0 && p < dissipating.size(); ++p)
-        switches += dissipating[p] != dissipating_before[p] ? 1 : 0;
-      switched.push_back(dealii::Utilities::MPI::sum(switches, dg.communicator()) > 0);
-      dissipating_before.swap(dissipating);
+      if (watch_branches)
+        {
+          dg.interface().dissipating_points(dissipating);
+          unsigned int switches = 0;
+          for (unsigned int p = 0; it > 0 && p < dissipating.size(); ++p)
+            switches += dissipating[p] != dissipating_before[p] ? 1 : 0;
+          switched.push_back(dealii::Utilities::MPI::sum(switches, dg.communicator()) > 0);
+          dissipating_before.swap(dissipating);
+        }
 
       last_residual      = residual_norm();
       const double scale = std::max(system.force_scale(), 1e-3 * largest_scale);

@@ -175,20 +175,6 @@ SparseSystem<dim>::evaluate(const VectorType          &x,
 }
 
 template <int dim>
-const typename SparseSystem<dim>::VectorType &
-SparseSystem<dim>::residual() const
-{
-  return r;
-}
-
-template <int dim>
-const typename SparseSystem<dim>::VectorType &
-SparseSystem<dim>::load_derivative(const unsigned int load) const
-{
-  return q[load];
-}
-
-template <int dim>
 void
 SparseSystem<dim>::solve(const VectorType &rhs, VectorType &solution)
 {
@@ -264,34 +250,6 @@ SparseSystem<dim>::measure_functional(const unsigned int   measure,
   for (const ConstrainedDof &dof : dg.constrained_dofs())
     a[dof.index] = 0.;
   a.compress(dealii::VectorOperation::insert);
-}
-
-template <int dim>
-double
-SparseSystem<dim>::conjugate(const unsigned int load) const
-{
-  return conjugates[load];
-}
-
-template <int dim>
-double
-SparseSystem<dim>::force_scale() const
-{
-  return scale;
-}
-
-template <int dim>
-double
-SparseSystem<dim>::roundoff_floor() const
-{
-  return floor;
-}
-
-template <int dim>
-double
-SparseSystem<dim>::elastic_energy() const
-{
-  return energy;
 }
 
 template <int dim>

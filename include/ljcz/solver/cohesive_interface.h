@@ -6,6 +6,7 @@
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_interface_values.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
@@ -22,6 +23,18 @@ template <int dim> struct FaceReference
   unsigned int                                           face_no;
   typename dealii::DoFHandler<dim>::active_cell_iterator neighbor;
   unsigned int                                           neighbor_face_no;
+
+  /// Set `values` on this face (conforming: no subfaces on either side).
+  void
+  reinit(dealii::FEInterfaceValues<dim> &values) const
+  {
+    values.reinit(cell,
+                  face_no,
+                  dealii::numbers::invalid_unsigned_int,
+                  neighbor,
+                  neighbor_face_no,
+                  dealii::numbers::invalid_unsigned_int);
+  }
 };
 
 /// Integrals over the cohesive faces of this rank (per unit thickness in 2D).

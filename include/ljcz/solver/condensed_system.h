@@ -2,6 +2,7 @@
 #define ljcz_solver_condensed_system_h
 
 #include <ljcz/solver/dg_model.h>
+#include <ljcz/solver/equilibrium_state.h>
 #include <ljcz/solver/mumps_schur.h>
 
 #include <deal.II/lac/lapack_full_matrix.h>
@@ -32,11 +33,9 @@ namespace ljcz
  * Dense data is replicated on every rank; the law is evaluated where the
  * faces live and the point values are gathered.
  */
-template <int dim> class CondensedSystem
+template <int dim> class CondensedSystem : public EquilibriumState<dealii::Vector<double>>
 {
 public:
-  using VectorType = dealii::Vector<double>;
-
   explicit CondensedSystem(DGModel<dim> &model);
 
   /// Number of free dofs on the cohesive faces.
@@ -49,17 +48,8 @@ public:
   void
   evaluate(const VectorType &x, const std::vector<double> &loads, bool with_tangent);
 
-  const VectorType &
-  residual() const;
-
-  const VectorType &
-  load_derivative(unsigned int load) const;
-
   void
   solve(const VectorType &rhs, VectorType &solution);
-
-  double
-  conjugate(unsigned int load) const;
 
   /// As SparseSystem::conjugate_derivatives.
   void
@@ -77,15 +67,6 @@ public:
   /// As SparseSystem::measure_functional: the measures are extra Schur variables.
   void
   measure_functional(unsigned int measure, VectorType &a, std::vector<double> &b) const;
-
-  double
-  force_scale() const;
-
-  double
-  roundoff_floor() const;
-
-  double
-  elastic_energy() const;
 
   /// The full displacement at the last evaluation (reconstructed: one interior solve).
   const dealii::TrilinosWrappers::MPI::Vector &
@@ -142,13 +123,10 @@ private:
   // Point values of the last evaluation, all ranks.
   std::vector<double> tractions, tangents;
 
-  VectorType                       r, work_z, work_t, work_s;
-  std::vector<VectorType>          q;
-  std::vector<std::vector<double>> lift_stiffness;
-  std::vector<double>              conjugates;
-  double                           scale = 0., floor = 0., energy = 0., S_norm = 0.;
-  VectorType                       x_last;
-  std::vector<double>              loads_last;
+  VectorType          work_z, work_t, work_s;
+  double              S_norm = 0.;
+  VectorType          x_last;
+  std::vector<double> loads_last;
 
   // Rank 0: the bulk matrix and MUMPS numbering, for the reconstruction.
   MumpsSchur                            mumps;

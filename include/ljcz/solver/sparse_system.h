@@ -2,6 +2,7 @@
 #define ljcz_solver_sparse_system_h
 
 #include <ljcz/solver/dg_model.h>
+#include <ljcz/solver/equilibrium_state.h>
 
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -20,11 +21,10 @@ namespace ljcz
  * identity, factorised by a sparse direct solver (Amesos, serial or MPI).
  * This is the strategy for any number of cohesive faces.
  */
-template <int dim> class SparseSystem
+template <int dim>
+class SparseSystem : public EquilibriumState<dealii::TrilinosWrappers::MPI::Vector>
 {
 public:
-  using VectorType = dealii::TrilinosWrappers::MPI::Vector;
-
   SparseSystem(DGModel<dim> &model, const std::string &amesos_solver = "Amesos_Mumps");
 
   void
@@ -35,22 +35,9 @@ public:
   void
   evaluate(const VectorType &x, const std::vector<double> &loads, bool with_tangent);
 
-  /// R on the free dofs (zero on prescribed ones), at the last evaluation.
-  const VectorType &
-  residual() const;
-
-  /// dR/dlambda_k on the free dofs, at the last tangent evaluation.
-  const VectorType &
-  load_derivative(unsigned int load) const;
-
   /// Solve with the last factorised tangent.
   void
   solve(const VectorType &rhs, VectorType &solution);
-
-  /// For a displacement load, the work-conjugate reaction g_k . f_int (N per m of load
-  /// factor); for a traction load, the work-conjugate displacement f_k . u.
-  double
-  conjugate(unsigned int load) const;
 
   /// d conjugate(load) / dx (on the free dofs) and d conjugate(load) / dlambda_j, at
   /// the last tangent evaluation. For a displacement load the gradient is K g_k, which
@@ -73,20 +60,6 @@ public:
   void
   measure_functional(unsigned int measure, VectorType &a, std::vector<double> &b) const;
 
-  /// Scale of the forces in equilibrium, for relative residuals: the norm of the
-  /// reactions conjugate to the displacement loads plus the applied tractions.
-  double
-  force_scale() const;
-
-  /// The smallest residual (l2 norm) the arithmetic resolves at the last evaluation:
-  /// the bulk forces are sums of terms up to |K| |u|, which cancel in equilibrium.
-  double
-  roundoff_floor() const;
-
-  /// 0.5 u . K_bulk u at the last evaluation.
-  double
-  elastic_energy() const;
-
   /// The full displacement at the last evaluation, with ghost entries.
   const VectorType &
   displacement() const;
@@ -106,18 +79,12 @@ private:
   void
   bulk_force();
 
-  VectorType u, u_ghosted, cohesive_force, internal_force, r;
+  VectorType u, u_ghosted, cohesive_force, internal_force;
   /// sum_j |K_ij| on the free rows (zero on prescribed ones), and a work vector.
   VectorType row_magnitudes, rounding;
   /// u_ghosted in the local column numbering of the bulk matrix.
   std::vector<double>     column_values;
-  std::vector<VectorType> q, lifts_ghosted;
-  /// g_j . K g_k, the coupling of the prescribed displacements through the tangent.
-  std::vector<std::vector<double>> lift_stiffness;
-  std::vector<double>              conjugates;
-  double                           scale  = 0.;
-  double                           energy = 0.;
-  double                           floor  = 0.;
+  std::vector<VectorType> lifts_ghosted;
 
   std::vector<dealii::types::global_dof_index>            prescribed_rows;
   dealii::TrilinosWrappers::SparseMatrix                  tangent;
