@@ -31,10 +31,4 @@ CsvWriter::write_row(const std::vector<double> &values)
     file << (i > 0 ? "," : "") << json_number(values[i]);
   file << std::endl;
 }
-
-const std::vector<std::string> &
-CsvWriter::column_names() const
-{
-  return columns;
-}
 } // namespace ljcz

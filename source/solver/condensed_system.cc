@@ -743,13 +743,6 @@ CondensedSystem<dim>::displacement()
 }
 
 template <int dim>
-unsigned int
-CondensedSystem<dim>::n_interface_dofs() const
-{
-  return interface_dofs.size();
-}
-
-template <int dim>
 void
 CondensedSystem<dim>::initialize_vector(VectorType &vector) const
 {

@@ -1028,13 +1028,6 @@ QuasiStaticSolver<dim, System>::current() const
 }
 
 template <int dim, class System>
-const std::vector<double> &
-QuasiStaticSolver<dim, System>::load_factors() const
-{
-  return loads_committed;
-}
-
-template <int dim, class System>
 double
 QuasiStaticSolver<dim, System>::peak_force() const
 {

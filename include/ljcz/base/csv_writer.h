@@ -20,9 +20,6 @@ public:
   void
   write_row(const std::vector<double> &values);
 
-  const std::vector<std::string> &
-  column_names() const;
-
 private:
   std::string              filename;
   std::vector<std::string> columns;

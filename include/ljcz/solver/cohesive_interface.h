@@ -179,11 +179,6 @@ public:
   largest_jump(bool slip, MPI_Comm communicator) const;
 
   /// Per-point data of the last evaluated state, for output.
-  const std::vector<dealii::Point<dim>> &
-  point_locations() const
-  {
-    return locations;
-  }
   const std::vector<dealii::Tensor<1, dim>> &
   point_jumps() const
   {

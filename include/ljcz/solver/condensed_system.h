@@ -38,10 +38,6 @@ template <int dim> class CondensedSystem : public EquilibriumState<dealii::Vecto
 public:
   explicit CondensedSystem(DGModel<dim> &model);
 
-  /// Number of free dofs on the cohesive faces.
-  unsigned int
-  n_interface_dofs() const;
-
   void
   initialize_vector(VectorType &vector) const;
 

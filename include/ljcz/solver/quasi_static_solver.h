@@ -96,9 +96,6 @@ public:
   const StateFigures &
   current() const;
 
-  const std::vector<double> &
-  load_factors() const;
-
   /// Largest |force| over the run and the displacement where it occurred.
   double
   peak_force() const;
