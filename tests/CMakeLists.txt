@@ -56,3 +56,7 @@ add_test(NAME scene_direct_shear
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_direct_shear.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/direct_shear.prm)
 set_tests_properties(scene_direct_shear PROPERTIES LABELS "scene;friction")
+add_test(NAME material_sweep
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/material_sweep.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I.prm ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)
+set_tests_properties(material_sweep PROPERTIES LABELS "scene;friction")

@@ -202,6 +202,36 @@ CohesiveInterface<dim>::advances(MPI_Comm communicator) const
 }
 
 template <int dim>
+typename CohesiveInterface<dim>::PeakCrossing
+CohesiveInterface<dim>::peak_crossing(const double aim, MPI_Comm communicator) const
+{
+  const double peak_opening = law->peak_opening(), peak_slip = law->peak_slip();
+  const auto   progress = [&](const dealii::Tensor<1, dim> &jump) {
+    double slip = 0.;
+    for (unsigned int d = 1; d < dim; ++d)
+      slip += jump[d] * jump[d];
+    const double normal = std::max(jump[0], 0.) / peak_opening;
+    return std::sqrt(normal * normal + slip / (peak_slip * peak_slip));
+  };
+  PeakCrossing crossing;
+  for (unsigned int p = 0; p < weights.size(); ++p)
+    {
+      if (committed[p].broken)
+        continue;
+      const double before = progress(committed_jumps[p]), after = progress(jumps[p]);
+      if (before < 1. && after > 1.)
+        {
+          crossing.overshoot = std::max(crossing.overshoot, after - 1.);
+          crossing.aimed_fraction =
+              std::min(crossing.aimed_fraction, (aim - before) / (after - before));
+        }
+    }
+  crossing.overshoot      = dealii::Utilities::MPI::max(crossing.overshoot, communicator);
+  crossing.aimed_fraction = dealii::Utilities::MPI::min(crossing.aimed_fraction, communicator);
+  return crossing;
+}
+
+template <int dim>
 InterfaceTotals
 CohesiveInterface<dim>::totals(MPI_Comm communicator) const
 {

@@ -176,10 +176,30 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
               std::string(" at step ") + std::to_string(n_steps + 1) + " (stage '" + stage.name +
               "', load factor " + scientific(ledger.committed_factors()[k]) + ", residual " +
               scientific(result.residual, 2) + ") after " + std::to_string(control.cutbacks()) +
-              " cutbacks of the increment" + (rejection.empty() ? "" : " (" + rejection + ")");
+              " cutbacks of the increment" + (rejection.empty() ? "" : " (" + rejection + ")") +
+              ". " + advice_after_failure(step_mode);
           return false;
         }
     }
+}
+
+template <int dim, class VectorType>
+std::string
+QuasiStaticSolver<dim, VectorType>::advice_after_failure(const StepMode failed_mode) const
+{
+  using Control = PathFollowingParameters::Control;
+  if (stepping.control == Control::displacement)
+    return "The response may snap back here, which displacement control cannot follow: set "
+           "Path following/Control = automatic";
+  const std::string more_iterations = "Nonlinear solver/Maximum iterations = " +
+                                      std::to_string(2 * newton_parameters.max_iterations);
+  if (failed_mode == StepMode::dissipation)
+    return "Try smaller energy steps, Path following/Maximum dissipation increment = " +
+           scientific(0.3 * stepping.maximum_dissipation_increment, 2) +
+           " and Initial dissipation increment = " +
+           scientific(0.3 * stepping.initial_dissipation_increment, 2) + ", or " + more_iterations;
+  return "Try smaller steps, Path following/Maximum increment = " +
+         scientific(0.25 * stepping.maximum_increment, 2) + ", or " + more_iterations;
 }
 
 template <int dim, class VectorType>
@@ -224,7 +244,10 @@ QuasiStaticSolver<dim, VectorType>::stage_end(const LoadStage &stage,
   if (n_steps >= stepping.maximum_steps)
     {
       stop_message = "stopped at the step limit (Path following/Maximum steps = " +
-                     std::to_string(stepping.maximum_steps) + ")";
+                     std::to_string(stepping.maximum_steps) + "). To go on: set Maximum steps = " +
+                     std::to_string(2 * stepping.maximum_steps) +
+                     ", or a larger Path following/Maximum increment (now " +
+                     scientific(stepping.maximum_increment, 2) + ")";
       return false;
     }
   return {};
@@ -264,8 +287,17 @@ QuasiStaticSolver<dim, VectorType>::plan_step(const LoadStage &stage,
     }
   else
     {
-      const auto widest = dg.interface().largest_jump(
-          control.chosen() == PathFollowingParameters::Control::slip, dg.communicator());
+      // Automatic control follows whichever jump has gone further towards its peak.
+      bool slip = control.chosen() == PathFollowingParameters::Control::slip;
+      if (control.chosen() == PathFollowingParameters::Control::automatic)
+        {
+          const auto &interface = dg.interface();
+          slip                  = interface.largest_jump(true, dg.communicator()).since_reference /
+                     interface.peak_jump(true) >
+                 interface.largest_jump(false, dg.communicator()).since_reference /
+                     interface.peak_jump(false);
+        }
+      const auto widest = dg.interface().largest_jump(slip, dg.communicator());
       if (widest.point == dealii::numbers::invalid_unsigned_int)
         {
           control.set_mode(StepMode::displacement);
@@ -332,6 +364,22 @@ QuasiStaticSolver<dim, VectorType>::review(const LoadStage &stage,
       control.increment(StepMode::displacement) = std::max(aimed, stepping.minimum_increment);
       return Verdict::redo;
     }
+  // A brittle interface reaches its peak within a small fraction of the load factor
+  // (stiff compared with the bulk, it takes only a little of the grip motion before its
+  // peak, all of it at its peak): the step that carries points past their peak is aimed
+  // back, so that the peak is sampled within Peak overshoot of the peak opening.
+  if (converged && displacement && std::abs(step) > stepping.minimum_increment)
+    {
+      const auto crossing =
+          dg.interface().peak_crossing(1. + 0.5 * stepping.peak_overshoot, dg.communicator());
+      if (crossing.overshoot > stepping.peak_overshoot)
+        {
+          restore();
+          control.increment(StepMode::displacement) =
+              std::max(crossing.aimed_fraction * std::abs(step), stepping.minimum_increment);
+          return Verdict::redo;
+        }
+    }
   // Approaching a maximum of the force the response bends: a step whose slope falls
   // below half the last one (or turns negative) is redone finer until it is shorter
   // than the peak resolution, so no step jumps over the peak.
@@ -350,6 +398,18 @@ QuasiStaticSolver<dim, VectorType>::review(const LoadStage &stage,
     {
       converged = false;
       rejection = "it does not open the interface further";
+    }
+  // Where an energy step moves the load factor forward by more than the largest
+  // increment, the path is stable under displacement control, which follows it in
+  // steps the trapezoidal work integrates well (the energy constraint would cross the
+  // last of the softening, or the end of separation, in one step).
+  if (converged && mode == StepMode::dissipation && control.overtakes(direction * step))
+    {
+      restore();
+      control.hold_displacement_control();
+      pcout << "    the path is stable: displacement control up to the next limit point"
+            << std::endl;
+      return Verdict::redo;
     }
   // The release (Q0 dP - P0 dQ) / 2 is what a step dissipates only to first order in the
   // step. Along a branch that reloads nearly linearly it stays about zero, so the
@@ -398,6 +458,16 @@ QuasiStaticSolver<dim, VectorType>::review(const LoadStage &stage,
             << std::endl;
       return Verdict::redo;
     }
+  // The run's energy balance is the sum of what the trapezoidal rule misses in each
+  // step, largest where the interface bends the path: near the peak of a brittle face,
+  // down a snap-back and in the tail of the separation.
+  if (converged && !balanced() && control.increment(mode) > control.smallest_increment())
+    {
+      restore();
+      double &increment = control.increment(mode);
+      increment         = std::max(0.5 * increment, control.smallest_increment());
+      return Verdict::redo;
+    }
   return converged ? Verdict::accept : Verdict::reject;
 }
 
@@ -435,6 +505,7 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
   figures.energy_interface     = totals.stored_energy * thickness;
   figures.dissipation_cohesive = totals.dissipation_cohesive * thickness;
   figures.dissipation_friction = totals.dissipation_friction * thickness;
+  last_imbalance               = -1.;
   last_slope                   = (std::abs(figures.force) - std::abs(force_before)) /
                std::max(std::abs(figures.load_factor - load_before), 1e-300);
   if (std::abs(figures.force) > stage_peak.force)
@@ -494,6 +565,32 @@ QuasiStaticSolver<dim, VectorType>::energy_consistent(const bool of_dissipation)
       of_dissipation ? std::abs(trial_dissipation()) : std::max(std::abs(work), std::abs(change));
   return std::abs(work - change) <=
          stepping.energy_tolerance * scale + 1e-6 * control.fracture_energy_scale();
+}
+
+template <int dim, class VectorType>
+bool
+QuasiStaticSolver<dim, VectorType>::balanced()
+{
+  const double          work   = ledger.step_work(loads, current_conjugates());
+  const InterfaceTotals totals = dg.interface().totals(dg.communicator());
+  const double          bulk   = (system.elastic_energy() - figures.energy_elastic / thickness);
+  const double          interface_change =
+      (totals.stored_energy + totals.dissipation_cohesive + totals.dissipation_friction) *
+          thickness -
+      (figures.energy_interface + figures.dissipation_cohesive + figures.dissipation_friction);
+  const double interface_share =
+      std::abs(totals.stored_energy * thickness - figures.energy_interface) +
+      std::abs(interface_change - (totals.stored_energy * thickness - figures.energy_interface));
+  const double imbalance = std::abs(work - bulk * thickness - interface_change);
+  if (imbalance <=
+      stepping.balance_tolerance * interface_share + 1e-6 * control.fracture_energy_scale())
+    return true;
+  // Along a smooth path halving the step divides the trapezoidal error by about eight;
+  // where it does not even halve it, the step holds a jump no step is short enough for
+  // (a point that snaps open while its neighbours unload).
+  const bool smooth = last_imbalance < 0. || imbalance < 0.5 * last_imbalance;
+  last_imbalance    = imbalance;
+  return !smooth;
 }
 
 template <int dim, class VectorType>

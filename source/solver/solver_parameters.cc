@@ -85,7 +85,7 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
   prm.enter_subsection("Path following");
   prm.declare_entry(
       "Control",
-      "displacement",
+      "automatic",
       Patterns::Selection("displacement|opening|slip|two-point|dissipation|automatic"),
       "The constraint that fixes each load step, the load factor being an unknown "
       "otherwise: 'displacement' prescribes the load factor; 'opening' makes the "
@@ -93,8 +93,11 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
       "increment (indirect displacement control, passes snap-backs); 'slip' the same "
       "with the slip of the point the stage has slipped most (shear tests); "
       "'dissipation' prescribes the energy each step releases (Gutierrez 2004; "
-      "Verhoosel, Remmers and Gutierrez 2009); 'automatic' does the same and returns "
-      "to displacement control when the response hardens. Each starts under "
+      "Verhoosel, Remmers and Gutierrez 2009); 'automatic' (the default: it passes any "
+      "snap-back and costs nothing where there is none) does the same, and returns to "
+      "displacement control where the response is stable: when it hardens again, and "
+      "when an energy step moves the load factor forward by more than Maximum "
+      "increment (it then stays there up to the next limit point). Each starts under "
       "displacement control and takes over once the faces dissipate or at a limit "
       "point. 'two-point' makes the measure of subsection Two-point measure (a CMOD) "
       "grow by the increment from the first step.");
@@ -131,6 +134,15 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
                     "below half the previous one (near a peak) is repeated with halved "
                     "increments until it is shorter than this fraction of the load factor, so "
                     "the peak is resolved whatever the increments elsewhere [-]; range > 0.");
+  prm.declare_entry("Peak overshoot",
+                    "0.05",
+                    Patterns::Double(0.),
+                    "Under displacement control a step may carry a cohesive point past its peak "
+                    "opening (or slip) by at most this fraction of it; a step that goes further "
+                    "is redone, aimed at half of it. A brittle interface (stiff compared with the "
+                    "bulk) reaches its peak within a small fraction of the load factor, so this, "
+                    "not Peak resolution, resolves its peak: the peak traction is then sampled "
+                    "to about 0.4 x (this value)^2 of the strength [-]; range > 0.");
   prm.declare_entry("Initial dissipation increment",
                     "0.005",
                     Patterns::Double(0.),
@@ -141,6 +153,15 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
                     Patterns::Double(0.),
                     "Largest energy one step releases, as a fraction of the external work done so "
                     "far [-]; range >= Initial dissipation increment.");
+  prm.declare_entry("Balance tolerance",
+                    "0.005",
+                    Patterns::Double(0.),
+                    "Every step, whatever its control, is redone with half the increment while "
+                    "its trapezoidal external work misses the change of stored and dissipated "
+                    "energy by more than this fraction of what the interface stored and "
+                    "dissipated in it (only the interface responds nonlinearly, so only it makes "
+                    "the trapezoidal rule err); the run's energy balance then stays within about "
+                    "this fraction of the energy the faces took [-]; range > 0.");
   prm.declare_entry("Energy tolerance",
                     "0.05",
                     Patterns::Double(0.),
@@ -226,10 +247,12 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
   maximum_cutbacks              = prm.get_integer("Maximum cutbacks");
   target_iterations             = prm.get_integer("Target iterations");
   peak_resolution               = prm.get_double("Peak resolution");
+  peak_overshoot                = prm.get_double("Peak overshoot");
   initial_dissipation_increment = prm.get_double("Initial dissipation increment");
   maximum_dissipation_increment = prm.get_double("Maximum dissipation increment");
   stop_force_fraction           = prm.get_double("Stop force fraction");
   energy_tolerance              = prm.get_double("Energy tolerance");
+  balance_tolerance             = prm.get_double("Balance tolerance");
   loading_velocity              = prm.get_double("Loading velocity");
   prm.enter_subsection("Two-point measure");
   const auto coordinates = [&](const std::string &entry) {
@@ -255,6 +278,7 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
               maximum_increment,
               ">= Initial increment");
   check_entry(peak_resolution > 0., path + "Peak resolution", peak_resolution, "> 0");
+  check_entry(peak_overshoot > 0., path + "Peak overshoot", peak_overshoot, "> 0");
   check_entry(initial_dissipation_increment > 0.,
               path + "Initial dissipation increment",
               initial_dissipation_increment,
@@ -264,6 +288,7 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
               maximum_dissipation_increment,
               ">= Initial dissipation increment");
   check_entry(energy_tolerance > 0., path + "Energy tolerance", energy_tolerance, "> 0");
+  check_entry(balance_tolerance > 0., path + "Balance tolerance", balance_tolerance, "> 0");
   check_entry(stop_force_fraction < 1.,
               path + "Stop force fraction",
               stop_force_fraction,

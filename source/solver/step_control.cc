@@ -41,10 +41,14 @@ StepControl::start_stage(const LoadStage &stage, const double fracture_energy_)
   // near the supports, whose sense need not follow the load (the most slipped point
   // of the sheared box moves the same way under either sense of push). A two-point
   // measure is the user's choice of what the load opens: it controls from the start.
-  current         = choice == Control::two_point ? StepMode::measure : StepMode::displacement;
-  n_cutbacks      = 0;
-  cycled_failures = 0;
-  enlargements    = 0;
+  current          = choice == Control::two_point ? StepMode::measure : StepMode::displacement;
+  holding          = false;
+  fell_back        = false;
+  crawling         = 0;
+  accepted_in_mode = 0;
+  n_cutbacks       = 0;
+  cycled_failures  = 0;
+  enlargements     = 0;
   release_at_first_cycle = 0.;
 }
 
@@ -81,6 +85,8 @@ StepControl::after_success(const RecordedStep &step, const double work_scale)
   n_cutbacks      = 0;
   cycled_failures = 0;
   enlargements    = 0;
+  fell_back       = false;
+  ++accepted_in_mode;
 
   double      &size = increment(current);
   const double largest =
@@ -91,15 +97,32 @@ StepControl::after_success(const RecordedStep &step, const double work_scale)
     size = std::max(0.6 * size, smallest_increment());
 
   const bool dissipated = step.dissipation_after > step.dissipation_before;
+  // Energy steps that spend their release on friction while the faces barely soften
+  // (a sheared interface under high friction) move the load by a trace each: the path
+  // is stable, and displacement control follows it.
+  crawling = current == StepMode::dissipation && std::abs(step.advance) < 1e-3 * maximum_increment
+                 ? crawling + 1
+                 : 0;
+  if (choice == Control::automatic && crawling >= 10)
+    {
+      crawling = 0;
+      set_mode(StepMode::displacement);
+      holding = true;
+      out << "    the energy steps hardly move the load: displacement control up to the next "
+             "limit point"
+          << std::endl;
+      return;
+    }
   if (follows_point() && current == StepMode::displacement && dissipated)
     {
-      current = StepMode::measure;
+      set_mode(StepMode::measure);
       out << "    switching to " << PathFollowingParameters::name(choice) << " control"
           << std::endl;
     }
-  else if (may_dissipate && current != StepMode::dissipation && dissipated && step.release > 0.)
+  else if (choice == Control::dissipation && !holding && current != StepMode::dissipation &&
+           dissipated && step.release > 0.)
     {
-      current          = StepMode::dissipation;
+      set_mode(StepMode::dissipation);
       increment_energy = first_release(step.release, work_scale);
       out << "    switching to dissipation control, increment " << scientific(increment_energy)
           << " J" << std::endl;
@@ -108,7 +131,7 @@ StepControl::after_success(const RecordedStep &step, const double work_scale)
            std::abs(step.force_after) > std::abs(step.force_before) && !dissipated &&
            std::abs(step.force_after) < 0.9 * step.peak)
     {
-      current = StepMode::displacement;
+      set_mode(StepMode::displacement);
       out << "    the response hardens: back to displacement control" << std::endl;
     }
 }
@@ -120,17 +143,28 @@ StepControl::after_failure(const StepMode     step_mode,
                            const double       work_scale,
                            const std::string &failure)
 {
+  holding = false;
   // Under displacement control near a limit point the path constraint can take over.
   if (follows_point() && current == StepMode::displacement)
     {
-      current = StepMode::measure;
+      set_mode(StepMode::measure);
       out << "    switching to " << PathFollowingParameters::name(choice)
           << " control at a limit point" << std::endl;
       return true;
     }
+  // Where neither holds (a reloading branch whose next point snaps open: displacement
+  // control jumps, and energy steps find only elastic unloading), the widest opening
+  // grows by the increment, which passes the snap; energy steps take over after it.
+  if (choice == Control::automatic && current == StepMode::displacement && fell_back)
+    {
+      set_mode(StepMode::measure);
+      fell_back = false;
+      out << "    switching to opening (or slip) control at a limit point" << std::endl;
+      return true;
+    }
   if (may_dissipate && current == StepMode::displacement && last_release > 0.)
     {
-      current          = StepMode::dissipation;
+      set_mode(StepMode::dissipation);
       increment_energy = first_release(last_release, work_scale);
       out << "    switching to dissipation control at a limit point, increment "
           << scientific(increment_energy) << " J" << std::endl;
@@ -177,7 +211,8 @@ StepControl::after_failure(const StepMode     step_mode,
   if (current == StepMode::dissipation && n_cutbacks >= 4)
     {
       // Near the end of the softening the constraint degenerates (no energy left).
-      current = StepMode::displacement;
+      set_mode(StepMode::displacement);
+      fell_back = true;
       out << "    falling back to displacement control" << std::endl;
     }
   return n_cutbacks <= parameters.maximum_cutbacks && increment(current) >= smallest_increment();

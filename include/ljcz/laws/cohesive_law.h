@@ -82,6 +82,10 @@ public:
   virtual double
   peak_opening() const = 0;
 
+  /// Slip at the peak shear traction (without friction), m.
+  virtual double
+  peak_slip() const = 0;
+
   /// Opening at which a point breaks in pure Mode I, m.
   virtual double
   cutoff_opening() const = 0;

@@ -65,6 +65,12 @@ public:
     return friction;
   }
 
+  double
+  peak_slip() const override
+  {
+    return envelope.peak_slip;
+  }
+
 protected:
   /// Set the friction coefficient tan(angle) and the stick stiffness (Pa/m).
   void

@@ -145,6 +145,20 @@ public:
   double
   dissipation_nearest(const dealii::Point<dim> &location, MPI_Comm communicator) const;
 
+  /// How far the last evaluated state carried points past their peak.
+  struct PeakCrossing
+  {
+    /// Largest p - 1 over the intact points that were before their peak at the committed
+    /// state (p < 1) and are past it now; p = |(max(opening, 0) / peak opening, slip /
+    /// peak slip)|, 1 at the peak of either pure mode. 0 if no point crossed.
+    double overshoot = 0.;
+    /// The fraction of the step (from the committed state, linearly) that brings every
+    /// crossing point to p = `aim`, 1 if none crossed.
+    double aimed_fraction = 1.;
+  };
+  PeakCrossing
+  peak_crossing(double aim, MPI_Comm communicator) const;
+
   /// Integrals at the last evaluated (trial) state, summed over all ranks.
   InterfaceTotals
   totals(MPI_Comm communicator) const;
@@ -177,6 +191,13 @@ public:
   };
   ControlPoint
   largest_jump(bool slip, MPI_Comm communicator) const;
+
+  /// The law's opening (`slip` false) or slip at its peak traction.
+  double
+  peak_jump(const bool slip) const
+  {
+    return slip ? law->peak_slip() : law->peak_opening();
+  }
 
   /// Per-point data of the last evaluated state, for output.
   const std::vector<dealii::Tensor<1, dim>> &

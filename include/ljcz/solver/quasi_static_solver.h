@@ -114,6 +114,10 @@ private:
   std::optional<bool>
   stage_end(const LoadStage &stage, double direction, double start_load);
 
+  /// What to change in the prm file when the run stopped after a failed step of `failed_mode`.
+  std::string
+  advice_after_failure(StepMode failed_mode) const;
+
   /// The constraint of the next step (none: displacement control) and its mode.
   std::unique_ptr<PathConstraint<dim, VectorType>>
   plan_step(const LoadStage &stage, double direction, StepMode &step_mode, double &increment);
@@ -140,6 +144,11 @@ private:
   /// the step's dissipation if `of_dissipation`)?
   bool
   energy_consistent(bool of_dissipation) const;
+
+  /// Does the trapezoidal work of the step just computed match the change of stored and
+  /// dissipated energy to Path following/Balance tolerance of the interface's share of it?
+  bool
+  balanced();
 
   /// The energy scale of dissipation increments: the external work so far.
   double
@@ -189,6 +198,9 @@ private:
   PeakRecord   stage_peak;
   /// Slope of |force| over the stage's load factor in the last step.
   double last_slope = 0.;
+  /// What the trapezoidal work missed in the last unbalanced try of the current step, -1
+  /// after a recorded step.
+  double last_imbalance = -1.;
   /// The energy the last recorded step released (per the thickness).
   double       step_release = 0.;
   double       travelled    = 0.;

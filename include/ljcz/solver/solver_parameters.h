@@ -61,7 +61,7 @@ struct PathFollowingParameters
   static std::string
   name(Control control);
 
-  Control      control                       = Control::displacement;
+  Control      control                       = Control::automatic;
   double       initial_increment             = 1e-6;
   double       minimum_increment             = 1e-12;
   double       maximum_increment             = 1e-4;
@@ -69,10 +69,12 @@ struct PathFollowingParameters
   unsigned int maximum_cutbacks              = 12;
   unsigned int target_iterations             = 4;
   double       peak_resolution               = 0.01;
+  double       peak_overshoot                = 0.05;
   double       initial_dissipation_increment = 0.005;
   double       maximum_dissipation_increment = 0.03;
   double       stop_force_fraction           = 0.;
   double       energy_tolerance              = 0.05;
+  double       balance_tolerance             = 0.005;
   double       loading_velocity              = 1e-8;
 
   /// Subsection "Two-point measure": recorded in history.csv when First point is set,

@@ -66,6 +66,8 @@ public:
   void
   set_mode(const StepMode mode)
   {
+    if (mode != current)
+      accepted_in_mode = 0;
     current = mode;
   }
 
@@ -84,6 +86,23 @@ public:
   chosen() const
   {
     return choice;
+  }
+
+  /// Does an energy step that advances the stage's load factor by `advance` overtake
+  /// displacement control: further than the largest increment, and not the first energy
+  /// step after displacement control failed at a limit point (which it may well pass)?
+  bool
+  overtakes(const double advance) const
+  {
+    return current == StepMode::dissipation && accepted_in_mode > 0 && advance > maximum_increment;
+  }
+
+  /// Displacement control from now on, up to the next limit point (a failed step).
+  void
+  hold_displacement_control()
+  {
+    set_mode(StepMode::displacement);
+    holding = true;
   }
 
   /// After a recorded step: grow or shrink the increment by Newton's effort, switch the
@@ -126,11 +145,11 @@ public:
   double
   largest_release(double work_scale) const;
 
-private:
   /// The smallest increment of the current mode before the run gives up.
   double
   smallest_increment() const;
 
+private:
   const PathFollowingParameters &parameters;
   dealii::ConditionalOStream    &out;
   const Control                  choice;
@@ -142,6 +161,16 @@ private:
   double   increment_energy       = 0.;
   double   maximum_increment      = 0.;
   double   fracture_energy        = 0.;
+
+  /// Displacement control is held up to the next failure (hold_displacement_control()).
+  bool holding = false;
+  /// Steps accepted since the mode last changed.
+  unsigned int accepted_in_mode = 0;
+  /// The energy constraint of the current step gave up and handed back to displacement
+  /// control.
+  bool fell_back = false;
+  /// Consecutive energy steps that hardly moved the load.
+  unsigned int crawling = 0;
 
   unsigned int n_cutbacks = 0;
   /// Failures of energy steps whose Newton solve cycled between branches, enlargements of
