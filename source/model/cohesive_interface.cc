@@ -41,13 +41,18 @@ local_frame(const dealii::Tensor<1, dim> &normal)
 
 template <int dim>
 void
-CohesiveInterface<dim>::initialize(const dealii::Mapping<dim>                           &mapping,
-                                   const dealii::FiniteElement<dim>                     &fe,
-                                   const dealii::Quadrature<dim - 1>                    &quadrature,
-                                   const std::vector<FaceReference<dim>>                &faces,
-                                   std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law_)
+CohesiveInterface<dim>::initialize(
+    const dealii::Mapping<dim>                                        &mapping,
+    const dealii::FiniteElement<dim>                                  &fe,
+    const dealii::Quadrature<dim - 1>                                 &quadrature,
+    const std::vector<FaceReference<dim>>                             &faces,
+    std::vector<std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>>> laws_,
+    const std::vector<unsigned int>                                   &face_laws)
 {
-  law = law_;
+  laws = std::move(laws_);
+  face_law.clear();
+  for (unsigned int face = 0; face < faces.size(); ++face)
+    face_law.push_back(laws[face_laws.empty() ? 0 : face_laws[face]].get());
   n_q = quadrature.size();
   face_dofs.clear();
   vertices.clear();

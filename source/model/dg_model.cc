@@ -4,10 +4,16 @@
 #include <ljcz/model/dg_model.h>
 
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_dgq.h>
 #include <deal.II/fe/fe_interface_values.h>
+#include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria_description.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>
 
@@ -26,20 +32,23 @@ DiscretizationParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("Polynomial degree",
                     "1",
                     dealii::Patterns::Integer(1, 4),
-                    "Degree p of the discontinuous FE_DGQ(p) displacement [-]; range 1..4.");
+                    "Degree p of the discontinuous displacement, FE_DGQ(p) on quadrilaterals and "
+                    "hexahedra, FE_SimplexDGP(p) on triangles and tetrahedra [-]; range 1..4 "
+                    "(1..2 on simplices).");
   prm.declare_entry("Penalty factor",
                     "10",
                     dealii::Patterns::Double(0.),
                     "eta of the bonded (SIPG) faces: penalty = eta (lambda + 2 mu) p (p + 1) / h, "
                     "with h the cell extent normal to the face [-]; range > 0, about 4 or more "
                     "for coercivity. Larger values bond more tightly but condition worse.");
-  prm.declare_entry(
-      "Interface quadrature",
-      "lobatto",
-      dealii::Patterns::Selection("lobatto|gauss"),
-      "Quadrature of the cohesive faces, p + 1 points per direction: 'lobatto' "
-      "puts them at the nodes (lumped springs as in CDEM, no traction "
-      "oscillations with stiff interfaces), 'gauss' is the exact-integration choice.");
+  prm.declare_entry("Interface quadrature",
+                    "lobatto",
+                    dealii::Patterns::Selection("lobatto|gauss"),
+                    "Quadrature of the cohesive faces, p + 1 points per direction: 'lobatto' "
+                    "puts them at the nodes (lumped springs as in CDEM, no traction "
+                    "oscillations with stiff interfaces; on the triangles of tetrahedra the "
+                    "vertex rule, p = 1 only), 'gauss' is the exact-integration choice "
+                    "(Gauss-simplex points on triangles).");
   prm.leave_subsection();
 }
 
@@ -60,7 +69,7 @@ DGModel<dim>::DGModel(MPI_Comm                                              comm
                       std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law,
                       const DiscretizationParameters                       &parameters)
     : mpi_communicator(communicator), elastic(material), law(law), parameters(parameters),
-      mesh(communicator), fe(dealii::FE_DGQ<dim>(parameters.degree), dim), mapping_q(1), dofs(mesh)
+      mesh(std::make_unique<dealii::parallel::distributed::Triangulation<dim>>(communicator))
 {
 }
 
@@ -68,7 +77,92 @@ template <int dim>
 dealii::parallel::distributed::Triangulation<dim> &
 DGModel<dim>::triangulation()
 {
-  return mesh;
+  auto *distributed = dynamic_cast<dealii::parallel::distributed::Triangulation<dim> *>(mesh.get());
+  AssertThrow(distributed != nullptr,
+              dealii::ExcMessage("internal: the mesh of simplices is not a distributed one"));
+  return *distributed;
+}
+
+template <int dim>
+void
+DGModel<dim>::set_mesh(const dealii::Triangulation<dim> &serial)
+{
+  if (serial.all_reference_cells_are_hyper_cube())
+    {
+      triangulation().copy_triangulation(serial);
+      return;
+    }
+  AssertThrow(serial.all_reference_cells_are_simplex(),
+              dealii::ExcMessage("internal: a mesh of mixed cell types"));
+  // Every rank holds the whole mesh here; each keeps its part (METIS) and a ghost layer.
+  dealii::Triangulation<dim> partitioned;
+  partitioned.copy_triangulation(serial);
+  dealii::GridTools::partition_triangulation(
+      dealii::Utilities::MPI::n_mpi_processes(mpi_communicator), partitioned);
+  auto simplices =
+      std::make_unique<dealii::parallel::fullydistributed::Triangulation<dim>>(mpi_communicator);
+  simplices->create_triangulation(
+      dealii::TriangulationDescription::Utilities::create_description_from_triangulation(
+          partitioned, mpi_communicator));
+  mesh = std::move(simplices);
+}
+
+template <int dim>
+void
+DGModel<dim>::choose_element()
+{
+  const unsigned int n_q = parameters.degree + 1;
+  if (mesh->all_reference_cells_are_hyper_cube())
+    {
+      fe = std::make_unique<dealii::FESystem<dim>>(dealii::FE_DGQ<dim>(parameters.degree), dim);
+      cell_mapping    = std::make_unique<dealii::MappingQ<dim>>(1);
+      cell_quadrature = std::make_unique<dealii::QGauss<dim>>(n_q);
+      face_quadrature = std::make_unique<dealii::QGauss<dim - 1>>(n_q);
+      interface_quadrature =
+          parameters.lobatto
+              ? std::make_unique<dealii::Quadrature<dim - 1>>(dealii::QGaussLobatto<dim - 1>(n_q))
+              : std::make_unique<dealii::Quadrature<dim - 1>>(dealii::QGauss<dim - 1>(n_q));
+      return;
+    }
+  AssertThrow(mesh->all_reference_cells_are_simplex(),
+              dealii::ExcMessage("internal: a mesh of mixed cell types"));
+  check_entry(parameters.degree <= 2,
+              "Discretization/Polynomial degree",
+              parameters.degree,
+              "1 or 2 on triangles and tetrahedra (FE_SimplexDGP)");
+  check_entry(!parameters.lobatto || dim == 2 || parameters.degree == 1,
+              "Discretization/Interface quadrature",
+              "lobatto",
+              "gauss with Polynomial degree 2 on tetrahedra (the vertex rule of their "
+              "triangular faces lumps p = 1 only)");
+  fe = std::make_unique<dealii::FESystem<dim>>(dealii::FE_SimplexDGP<dim>(parameters.degree), dim);
+  cell_mapping    = std::make_unique<dealii::MappingFE<dim>>(dealii::FE_SimplexP<dim>(1));
+  cell_quadrature = std::make_unique<dealii::QGaussSimplex<dim>>(n_q);
+  // The faces of triangles are lines (Gauss, Gauss-Lobatto); those of tetrahedra
+  // triangles (Gauss-simplex, or the vertex rule: the nodes of p = 1).
+  if constexpr (dim == 2)
+    {
+      face_quadrature = std::make_unique<dealii::QGauss<1>>(n_q);
+      interface_quadrature =
+          parameters.lobatto
+              ? std::make_unique<dealii::Quadrature<1>>(dealii::QGaussLobatto<1>(n_q))
+              : std::make_unique<dealii::Quadrature<1>>(dealii::QGauss<1>(n_q));
+    }
+  else
+    {
+      face_quadrature = std::make_unique<dealii::QGaussSimplex<dim - 1>>(n_q);
+      if (parameters.lobatto)
+        {
+          const dealii::ReferenceCell         triangle = dealii::ReferenceCells::Triangle;
+          std::vector<dealii::Point<dim - 1>> vertices;
+          for (const unsigned int v : triangle.vertex_indices())
+            vertices.push_back(triangle.template vertex<dim - 1>(v));
+          interface_quadrature = std::make_unique<dealii::Quadrature<dim - 1>>(
+              vertices, std::vector<double>(vertices.size(), triangle.volume() / vertices.size()));
+        }
+      else
+        interface_quadrature = std::make_unique<dealii::QGaussSimplex<dim - 1>>(n_q);
+    }
 }
 
 template <int dim>
@@ -77,6 +171,7 @@ DGModel<dim>::setup(const ModelDescription<dim> &description)
 {
   model = description;
   AssertThrow(model.is_cohesive, dealii::ExcMessage("internal: the scene set no cohesive faces"));
+  choose_element();
   distribute_dofs();
   find_faces();
   assemble_bulk_matrix();
@@ -84,11 +179,18 @@ DGModel<dim>::setup(const ModelDescription<dim> &description)
   assemble_traction_loads();
   assemble_measures();
 
-  const unsigned int                n_q = parameters.degree + 1;
-  const dealii::Quadrature<dim - 1> quadrature =
-      parameters.lobatto ? dealii::Quadrature<dim - 1>(dealii::QGaussLobatto<dim - 1>(n_q))
-                         : dealii::Quadrature<dim - 1>(dealii::QGauss<dim - 1>(n_q));
-  cohesive.initialize(mapping_q, fe, quadrature, cohesive_faces, law);
+  std::vector<std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>>> laws = {law};
+  laws.insert(laws.end(), model.other_laws.begin(), model.other_laws.end());
+  std::vector<unsigned int> face_laws;
+  if (model.law_of)
+    for (const FaceReference<dim> &face : cohesive_faces)
+      {
+        const typename dealii::Triangulation<dim>::active_cell_iterator cell(face.cell);
+        face_laws.push_back(model.law_of(cell, face.face_no));
+        AssertThrow(face_laws.back() < laws.size(),
+                    dealii::ExcMessage("internal: a cohesive face of an undeclared law"));
+      }
+  cohesive.initialize(*cell_mapping, *fe, *interface_quadrature, cohesive_faces, laws, face_laws);
   const unsigned int n_points = cohesive.n_points();
   unsigned int       offset   = 0;
   MPI_Exscan(&n_points, &offset, 1, MPI_UNSIGNED, MPI_SUM, mpi_communicator);
@@ -100,7 +202,8 @@ template <int dim>
 void
 DGModel<dim>::distribute_dofs()
 {
-  dofs.distribute_dofs(fe);
+  dofs.reinit(*mesh);
+  dofs.distribute_dofs(*fe);
   owned = dofs.locally_owned_dofs();
   dealii::DoFTools::extract_locally_relevant_dofs(dofs, relevant);
 }
@@ -146,18 +249,16 @@ DGModel<dim>::assemble_bulk_matrix()
   bulk.reinit(owned, owned, dsp, mpi_communicator);
 
   const dealii::FEValuesExtractors::Vector displacement(0);
-  const double                             lambda = elastic.lambda(), mu = elastic.mu();
-  const auto                               stress = [&](const dealii::Tensor<2, dim> &gradient) {
+  // The mean of the two cells' stresses (each of its own material) on a bonded face.
+  const auto stress = [](const ElasticMaterial &material, const dealii::Tensor<2, dim> &gradient) {
     const dealii::Tensor<2, dim> strain = 0.5 * (gradient + dealii::transpose(gradient));
-    return lambda * dealii::trace(strain) * dealii::unit_symmetric_tensor<dim>() + 2. * mu * strain;
+    return material.lambda() * dealii::trace(strain) * dealii::unit_symmetric_tensor<dim>() +
+           2. * material.mu() * strain;
   };
 
-  const unsigned int                           n_q = parameters.degree + 1;
-  dealii::FEValues<dim>                        fe_values(mapping_q,
-                                  fe,
-                                  dealii::QGauss<dim>(n_q),
-                                  dealii::update_gradients | dealii::update_JxW_values);
-  const unsigned int                           n_cell_dofs = fe.n_dofs_per_cell();
+  dealii::FEValues<dim> fe_values(
+      *cell_mapping, *fe, *cell_quadrature, dealii::update_gradients | dealii::update_JxW_values);
+  const unsigned int                           n_cell_dofs = fe->n_dofs_per_cell();
   dealii::FullMatrix<double>                   cell_matrix(n_cell_dofs, n_cell_dofs);
   std::vector<dealii::types::global_dof_index> cell_dofs(n_cell_dofs);
   std::vector<dealii::SymmetricTensor<2, dim>> strains(n_cell_dofs);
@@ -167,7 +268,9 @@ DGModel<dim>::assemble_bulk_matrix()
     if (cell->is_locally_owned())
       {
         fe_values.reinit(cell);
-        cell_matrix = 0.;
+        cell_matrix                     = 0.;
+        const ElasticMaterial &material = this->material(cell->material_id());
+        const double           lambda = material.lambda(), mu = material.mu();
         for (const unsigned int q : fe_values.quadrature_point_indices())
           {
             for (unsigned int i = 0; i < n_cell_dofs; ++i)
@@ -187,9 +290,9 @@ DGModel<dim>::assemble_bulk_matrix()
       }
 
   // Bonded faces: symmetric interior penalty.
-  dealii::FEInterfaceValues<dim>      fiv(mapping_q,
-                                     fe,
-                                     dealii::QGauss<dim - 1>(n_q),
+  dealii::FEInterfaceValues<dim>      fiv(*cell_mapping,
+                                     *fe,
+                                     *face_quadrature,
                                      dealii::update_values | dealii::update_gradients |
                                          dealii::update_JxW_values | dealii::update_normal_vectors);
   const double                        p = parameters.degree;
@@ -202,16 +305,31 @@ DGModel<dim>::assemble_bulk_matrix()
       face_matrix.reinit(n, n);
       jumps.resize(n);
       tractions.resize(n);
-      const double face_measure = face.cell->face(face.face_no)->measure();
+      const ElasticMaterial &first        = material(face.cell->material_id());
+      const ElasticMaterial &second       = material(face.neighbor->material_id());
+      const double           face_measure = face.cell->face(face.face_no)->measure();
       const double h     = std::min(face.cell->measure(), face.neighbor->measure()) / face_measure;
-      const double gamma = parameters.penalty * elastic.p_wave_modulus() * p * (p + 1.) / h;
+      const double gamma = parameters.penalty *
+                           std::max(first.p_wave_modulus(), second.p_wave_modulus()) * p *
+                           (p + 1.) / h;
+      const auto &first_side  = fiv.get_fe_face_values(0);
+      const auto &second_side = fiv.get_fe_face_values(1);
       for (const unsigned int q : fiv.quadrature_point_indices())
         {
           const dealii::Tensor<1, dim> &normal = fiv.normal(q);
           for (unsigned int i = 0; i < n; ++i)
             {
-              jumps[i]     = fiv[displacement].jump_in_values(i, q);
-              tractions[i] = stress(fiv[displacement].average_of_gradients(i, q)) * normal;
+              jumps[i] = fiv[displacement].jump_in_values(i, q);
+              // {sigma} n: each side's stress of its own material (the mean of the two
+              // when they are alike: deal.II's average_of_gradients).
+              const auto             local = fiv.interface_dof_to_dof_indices(i);
+              dealii::Tensor<2, dim> gradient_first, gradient_second;
+              if (local[0] != dealii::numbers::invalid_unsigned_int)
+                gradient_first = first_side[displacement].gradient(local[0], q);
+              if (local[1] != dealii::numbers::invalid_unsigned_int)
+                gradient_second = second_side[displacement].gradient(local[1], q);
+              tractions[i] =
+                  0.5 * (stress(first, gradient_first) + stress(second, gradient_second)) * normal;
             }
           const double JxW = fiv.JxW(q);
           for (unsigned int i = 0; i < n; ++i)
@@ -236,14 +354,14 @@ DGModel<dim>::restore_translation_kernel()
   // block's row sum to exactly zero; the grid moves no entry by more than an ulp of that
   // largest row sum.
   std::vector<unsigned int>                    component(relevant.n_elements());
-  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe->n_dofs_per_cell());
   for (const auto &cell : dofs.active_cell_iterators())
     if (!cell->is_artificial())
       {
         cell->get_dof_indices(cell_dofs);
         for (unsigned int i = 0; i < cell_dofs.size(); ++i)
           component[relevant.index_within_set(cell_dofs[i])] =
-              fe.system_to_component_index(i).first;
+              fe->system_to_component_index(i).first;
       }
   const auto component_of = [&](const dealii::types::global_dof_index index) {
     return component[relevant.index_within_set(index)];
@@ -302,9 +420,14 @@ DGModel<dim>::locate_constrained_dofs()
                                      "prescribed displacement"));
     }
 
-  const std::vector<dealii::Point<dim>> &unit_points = fe.get_unit_support_points();
-  const auto on_unit_face = [](const dealii::Point<dim> &point, const unsigned int face) {
-    return std::abs(point[face / 2] - double(face % 2)) < 1e-12;
+  // A support point is on face f of the reference cell when it lies in the face's plane.
+  const std::vector<dealii::Point<dim>> &unit_points = fe->get_unit_support_points();
+  const dealii::ReferenceCell            reference   = fe->reference_cell();
+  const auto on_unit_face = [&](const dealii::Point<dim> &point, const unsigned int face) {
+    const dealii::Tensor<1, dim> normal = reference.template unit_normal_vectors<dim>(face);
+    const dealii::Point<dim>     corner =
+        reference.template vertex<dim>(reference.face_to_cell_vertices(face, 0, 1));
+    return std::abs((point - corner) * normal) < 1e-12 * normal.norm();
   };
 
   std::map<dealii::types::global_dof_index, ConstrainedDof> found;
@@ -326,16 +449,16 @@ DGModel<dim>::locate_constrained_dofs()
     found[index] = {index, load, value};
   };
 
-  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe->n_dofs_per_cell());
   for (const auto &cell : dofs.active_cell_iterators())
     {
       if (!cell->is_locally_owned())
         continue;
       cell->get_dof_indices(cell_dofs);
       for (const DirichletCondition<dim> &condition : model.dirichlet)
-        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
           {
-            const unsigned int component = fe.system_to_component_index(i).first;
+            const unsigned int component = fe->system_to_component_index(i).first;
             if (!condition.components[component])
               continue;
             bool applies = false;
@@ -348,7 +471,7 @@ DGModel<dim>::locate_constrained_dofs()
               }
             else
               for (const unsigned int v : cell->vertex_indices())
-                if (unit_points[i].distance(dealii::GeometryInfo<dim>::unit_cell_vertex(v)) < 1e-12)
+                if (unit_points[i].distance(reference.template vertex<dim>(v)) < 1e-12)
                   for (const dealii::Point<dim> &point : condition.points)
                     applies |= cell->vertex(v).distance(point) < 1e-9 * cell->diameter();
             if (applies)
@@ -382,13 +505,11 @@ DGModel<dim>::assemble_traction_loads()
   if (model.tractions.empty())
     return;
 
-  const dealii::FEValuesExtractors::Vector     displacement(0);
-  dealii::FEFaceValues<dim>                    fe_face(mapping_q,
-                                    fe,
-                                    dealii::QGauss<dim - 1>(parameters.degree + 1),
-                                    dealii::update_values | dealii::update_JxW_values);
-  dealii::Vector<double>                       local(fe.n_dofs_per_cell());
-  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  const dealii::FEValuesExtractors::Vector displacement(0);
+  dealii::FEFaceValues<dim>                fe_face(
+      *cell_mapping, *fe, *face_quadrature, dealii::update_values | dealii::update_JxW_values);
+  dealii::Vector<double>                       local(fe->n_dofs_per_cell());
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe->n_dofs_per_cell());
   for (const auto &cell : dofs.active_cell_iterators())
     if (cell->is_locally_owned())
       for (const unsigned int f : cell->face_indices())
@@ -401,7 +522,7 @@ DGModel<dim>::assemble_traction_loads()
                 for (const unsigned int q : fe_face.quadrature_point_indices())
                   loaded_areas[condition.load] += condition.traction.norm() * fe_face.JxW(q);
                 for (const unsigned int q : fe_face.quadrature_point_indices())
-                  for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                  for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
                     local[i] +=
                         condition.traction * fe_face[displacement].value(i, q) * fe_face.JxW(q);
                 cell->get_dof_indices(cell_dofs);
@@ -448,17 +569,22 @@ DGModel<dim>::add_point_value(const dealii::Point<dim>     &point,
         dealii::Point<dim> unit;
         try
           {
-            unit = mapping_q.transform_real_to_unit_cell(cell, point);
+            unit = cell_mapping->transform_real_to_unit_cell(cell, point);
           }
         catch (const typename dealii::Mapping<dim>::ExcTransformationFailed &)
           {
             continue;
           }
-        if (!dealii::GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10))
+        if (!cell->reference_cell().contains_point(unit, 1e-10))
           continue;
         const std::pair<double, std::string> key(cell->center().distance(point),
                                                  cell->id().to_string());
-        candidates[key.second] = {cell, dealii::GeometryInfo<dim>::project_to_unit_cell(unit)};
+        // Onto the cell where the tolerance let the point lie just outside it (the linear
+        // simplex extends its polynomials there unchanged).
+        candidates[key.second] = {cell,
+                                  cell->reference_cell().is_hyper_cube()
+                                      ? dealii::GeometryInfo<dim>::project_to_unit_cell(unit)
+                                      : unit};
         best                   = std::min(best, key);
       }
   for (const auto &other : dealii::Utilities::MPI::all_gather(mpi_communicator, best))
@@ -472,16 +598,16 @@ DGModel<dim>::add_point_value(const dealii::Point<dim>     &point,
     return;
 
   const auto &[cell, unit] = found->second;
-  dealii::FEValues<dim> values(mapping_q,
-                               fe,
+  dealii::FEValues<dim> values(*cell_mapping,
+                               *fe,
                                dealii::Quadrature<dim>(std::vector<dealii::Point<dim>>{unit}),
                                dealii::update_values);
   values.reinit(cell);
-  std::vector<dealii::types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+  std::vector<dealii::types::global_dof_index> cell_dofs(fe->n_dofs_per_cell());
   cell->get_dof_indices(cell_dofs);
-  for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+  for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
     {
-      const unsigned int component = fe.system_to_component_index(i).first;
+      const unsigned int component = fe->system_to_component_index(i).first;
       functional(cell_dofs[i]) += values.shape_value(i, 0) * direction[component];
     }
 }
@@ -511,14 +637,14 @@ template <int dim>
 const dealii::FESystem<dim> &
 DGModel<dim>::finite_element() const
 {
-  return fe;
+  return *fe;
 }
 
 template <int dim>
 const dealii::Mapping<dim> &
 DGModel<dim>::mapping() const
 {
-  return mapping_q;
+  return *cell_mapping;
 }
 
 template <int dim>
@@ -540,6 +666,14 @@ const ElasticMaterial &
 DGModel<dim>::material() const
 {
   return elastic;
+}
+
+template <int dim>
+const ElasticMaterial &
+DGModel<dim>::material(const dealii::types::material_id id) const
+{
+  const auto own = model.materials.find(id);
+  return own != model.materials.end() ? own->second : elastic;
 }
 
 template <int dim>

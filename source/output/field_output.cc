@@ -12,11 +12,11 @@ namespace ljcz
 {
 namespace
 {
-/// Stress components and von Mises from the displacement gradient.
+/// Stress components and von Mises from the displacement gradient, each cell of its material.
 template <int dim> class StressPostprocessor : public dealii::DataPostprocessor<dim>
 {
 public:
-  explicit StressPostprocessor(const ElasticMaterial &material) : material(material)
+  explicit StressPostprocessor(const DGModel<dim> &model) : model(model)
   {
   }
 
@@ -24,6 +24,7 @@ public:
   evaluate_vector_field(const dealii::DataPostprocessorInputs::Vector<dim> &input,
                         std::vector<dealii::Vector<double>>                &computed) const override
   {
+    const ElasticMaterial &material = model.material(input.template get_cell<dim>()->material_id());
     for (unsigned int q = 0; q < input.solution_gradients.size(); ++q)
       {
         dealii::SymmetricTensor<2, dim> strain;
@@ -64,7 +65,7 @@ public:
   }
 
 private:
-  const ElasticMaterial &material;
+  const DGModel<dim> &model;
 };
 
 std::string
@@ -120,7 +121,7 @@ FieldOutput<dim>::write_solution(const unsigned int                           in
                            std::vector<std::string>(dim, "displacement"),
                            dealii::DataOut<dim>::type_dof_data,
                            vector);
-  const StressPostprocessor<dim> stress(dg.material());
+  const StressPostprocessor<dim> stress(dg);
   data_out.add_data_vector(displacement, stress);
   data_out.add_data_vector(damage, "damage", dealii::DataOut<dim>::type_cell_data);
   data_out.build_patches(dg.mapping(), dg.finite_element().degree);
@@ -153,7 +154,8 @@ FieldOutput<dim>::write_interface(const unsigned int index)
   const unsigned int n_ranks         = dealii::Utilities::MPI::n_mpi_processes(dg.communicator());
   const unsigned int n_faces         = interface.n_faces();
   const unsigned int n_q             = interface.points_per_face();
-  const unsigned int n_vertices      = dim == 2 ? 2 : 4;
+  // Lines in 2D, triangles or quadrilaterals in 3D (one kind per mesh).
+  const unsigned int n_vertices = n_faces > 0 ? interface.face_vertices()[0].size() : dim;
 
   const char *names[] = {
       "opening", "slip", "normal_traction", "shear_traction", "damage", "broken"};
@@ -191,12 +193,13 @@ FieldOutput<dim>::write_interface(const unsigned int index)
       << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n_faces * n_vertices
       << "\" NumberOfCells=\"" << n_faces << "\">\n<Points>\n"
       << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  // deal.II orders face vertices lexicographically; VTK quads go round.
+  // deal.II orders the vertices of quadrilaterals lexicographically; VTK's go round.
   const unsigned int order[] = {0, 1, 3, 2};
   for (unsigned int face = 0; face < n_faces; ++face)
     for (unsigned int v = 0; v < n_vertices; ++v)
       {
-        const dealii::Point<dim> &x = interface.face_vertices()[face][dim == 2 ? v : order[v]];
+        const dealii::Point<dim> &x =
+            interface.face_vertices()[face][n_vertices == 4 ? order[v] : v];
         out << x[0] << ' ' << x[1] << ' ' << (dim == 3 ? x[2] : 0.) << '\n';
       }
   out << "</DataArray>\n</Points>\n<Cells>\n"
@@ -207,8 +210,10 @@ FieldOutput<dim>::write_interface(const unsigned int index)
   for (unsigned int face = 1; face <= n_faces; ++face)
     out << face * n_vertices << '\n';
   out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  // VTK_LINE, VTK_TRIANGLE, VTK_QUAD.
+  const unsigned int vtk_type = n_vertices == 2 ? 3 : n_vertices == 3 ? 5 : 9;
   for (unsigned int face = 0; face < n_faces; ++face)
-    out << (dim == 2 ? 3 : 9) << '\n';
+    out << vtk_type << '\n';
   out << "</DataArray>\n</Cells>\n<CellData>\n";
   for (unsigned int f = 0; f < 6; ++f)
     {

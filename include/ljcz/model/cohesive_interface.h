@@ -61,12 +61,14 @@ public:
   using History  = CohesiveLaws::History<dim>;
   using Response = CohesiveLaws::Response<dim>;
 
+  /// `faces[i]` follows `laws[face_laws[i]]` (all `laws[0]` when face_laws is empty).
   void
-  initialize(const dealii::Mapping<dim>                           &mapping,
-             const dealii::FiniteElement<dim>                     &fe,
-             const dealii::Quadrature<dim - 1>                    &quadrature,
-             const std::vector<FaceReference<dim>>                &faces,
-             std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law);
+  initialize(const dealii::Mapping<dim>                                        &mapping,
+             const dealii::FiniteElement<dim>                                  &fe,
+             const dealii::Quadrature<dim - 1>                                 &quadrature,
+             const std::vector<FaceReference<dim>>                             &faces,
+             std::vector<std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>>> laws,
+             const std::vector<unsigned int>                                   &face_laws = {});
 
   unsigned int
   n_faces() const
@@ -210,6 +212,11 @@ public:
   {
     return weights;
   }
+  const std::vector<dealii::Point<dim>> &
+  point_locations() const
+  {
+    return locations;
+  }
 
   /// Active cell indices of the two cells of each face.
   const std::array<unsigned int, 2> &
@@ -239,7 +246,9 @@ public:
   }
 
 private:
-  std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law;
+  std::vector<std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>>> laws;
+  /// The law of each face.
+  std::vector<const CohesiveLaws::CohesiveLaw<dim> *> face_law;
 
   bool         secant_softening = false;
   unsigned int n_q              = 0;
@@ -277,7 +286,8 @@ CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent,
   Response response;
   for (unsigned int face = 0; face < face_dofs.size(); ++face)
     {
-      const auto &dofs = face_dofs[face];
+      const auto                           &dofs = face_dofs[face];
+      const CohesiveLaws::CohesiveLaw<dim> &law  = *face_law[face];
       for (unsigned int j = 0; j < n_fd; ++j)
         local_values[j] = value(dofs[j]);
       local_residual = 0.;
@@ -292,13 +302,13 @@ CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent,
           for (unsigned int j = 0; j < n_fd; ++j)
             jump += local_values[j] * b[j];
 
-          law->evaluate(jump, committed[point], trial[point], response);
+          law.evaluate(jump, committed[point], trial[point], response);
           jumps[point]     = jump;
           tractions[point] = response.traction;
           stored[point]    = response.stored_energy;
           damage[point]    = response.damage;
 
-          if (secant_softening && !trial[point].broken && jump[0] > law->peak_opening() &&
+          if (secant_softening && !trial[point].broken && jump[0] > law.peak_opening() &&
               jump[0] >= committed[point].max_opening)
             {
               for (unsigned int d = 0; d < dim; ++d)

@@ -8,10 +8,12 @@
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/distributed/tria_base.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
-#include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -45,8 +47,12 @@ struct ConstrainedDof
 
 /**
  * Discontinuous Galerkin displacements on a distributed mesh: FESystem of
- * FE_DGQ(p), linear-elastic cells, bonded interior faces by the symmetric
- * interior penalty method, cohesive faces handed to a CohesiveInterface.
+ * FE_DGQ(p) on quadrilaterals/hexahedra (parallel::distributed, MappingQ(1)) or of
+ * FE_SimplexDGP(p) on triangles/tetrahedra (parallel::fullydistributed: p4est has no
+ * simplices; MappingFE of linear simplices), linear-elastic cells, bonded interior
+ * faces by the symmetric interior penalty method, cohesive faces handed to a
+ * CohesiveInterface. Nothing here assumes a reference cell: support points on faces,
+ * point location and quadratures all ask the mesh's.
  *
  * Everything but the cohesive faces is linear; it is assembled once into
  * the bulk matrix (without boundary conditions). Dirichlet data is applied
@@ -64,9 +70,16 @@ public:
           std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> law,
           const DiscretizationParameters                       &parameters);
 
-  /// The scene builds its mesh here before calling setup().
+  /// The scene builds a mesh of quadrilaterals/hexahedra here before calling setup()
+  /// (or hands one over with set_mesh()).
   dealii::parallel::distributed::Triangulation<dim> &
   triangulation();
+
+  /// Or it hands over a whole mesh, the same on every rank, of one cell type: hypercubes
+  /// go to the distributed triangulation, simplices to a fully distributed one,
+  /// partitioned here. Boundary and material ids are kept.
+  void
+  set_mesh(const dealii::Triangulation<dim> &serial);
 
   /// Distribute dofs, find the faces, assemble the bulk matrix and load vectors.
   void
@@ -90,8 +103,13 @@ public:
   const dealii::IndexSet &
   locally_relevant_dofs() const;
 
+  /// The model's material (cells without one of their own).
   const ElasticMaterial &
   material() const;
+
+  /// The material of cells of material id `id`.
+  const ElasticMaterial &
+  material(dealii::types::material_id id) const;
 
   const CohesiveLaws::CohesiveLaw<dim> &
   cohesive_law() const;
@@ -142,6 +160,9 @@ public:
   initialize_vector(VectorType &vector, bool ghosted = false) const;
 
 private:
+  /// FE, mapping and quadratures of the mesh's cell type.
+  void
+  choose_element();
   void
   distribute_dofs();
   void
@@ -170,12 +191,16 @@ private:
   DiscretizationParameters                              parameters;
   ModelDescription<dim>                                 model;
 
-  dealii::parallel::distributed::Triangulation<dim> mesh;
-  dealii::FESystem<dim>                             fe;
-  dealii::MappingQ<dim>                             mapping_q;
-  dealii::DoFHandler<dim>                           dofs;
-  dealii::IndexSet                                  owned;
-  dealii::IndexSet                                  relevant;
+  std::unique_ptr<dealii::parallel::TriangulationBase<dim>> mesh;
+  std::unique_ptr<dealii::FESystem<dim>>                    fe;
+  std::unique_ptr<dealii::Mapping<dim>>                     cell_mapping;
+  /// Cells, faces (bonded and loaded) and cohesive faces.
+  std::unique_ptr<dealii::Quadrature<dim>>     cell_quadrature;
+  std::unique_ptr<dealii::Quadrature<dim - 1>> face_quadrature;
+  std::unique_ptr<dealii::Quadrature<dim - 1>> interface_quadrature;
+  dealii::DoFHandler<dim>                      dofs;
+  dealii::IndexSet                             owned;
+  dealii::IndexSet                             relevant;
 
   std::vector<FaceReference<dim>> cohesive_faces;
   std::vector<FaceReference<dim>> bonded_faces;

@@ -1,12 +1,17 @@
 #ifndef ljcz_model_model_description_h
 #define ljcz_model_model_description_h
 
+#include <ljcz/laws/cohesive_law.h>
+#include <ljcz/model/elastic_material.h>
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/types.h>
 #include <deal.II/grid/tria.h>
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -66,6 +71,14 @@ template <int dim> struct ModelDescription
   /// True for an interior face that carries the cohesive law.
   std::function<bool(const CellIterator &cell, unsigned int face_no)> is_cohesive;
 
+  /// Cohesive faces with a law of their own: law_of(cell, face) = k > 0 gives them
+  /// other_laws[k - 1], 0 the model's law. Unset: every cohesive face has the model's.
+  std::function<unsigned int(const CellIterator &cell, unsigned int face_no)> law_of;
+  std::vector<std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>>>          other_laws;
+
+  /// Cells of these material ids are of this material instead of the model's.
+  std::map<dealii::types::material_id, ElasticMaterial> materials;
+
   std::vector<DirichletCondition<dim>> dirichlet;
   std::vector<TractionCondition<dim>>  tractions;
   unsigned int                         n_loads = 1;
@@ -77,6 +90,10 @@ template <int dim> struct ModelDescription
 
   /// Out-of-plane thickness in 2D (m); reported forces and energies are per this thickness.
   double thickness = 1.;
+
+  /// Called on every rank after each converged step, `new_peak` when the stage's force has
+  /// just reached a new largest value: a scene keeps what it needs of the state at the peak.
+  std::function<void(bool new_peak)> after_step;
 };
 } // namespace ljcz
 
