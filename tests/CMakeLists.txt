@@ -17,7 +17,8 @@ ljcz_add_cxx_test(law_registry "unit;law")
 
 # Input checks and the material-point driver, through the ljcz executable.
 add_test(NAME bad_inputs
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py $<TARGET_FILE:ljcz>)
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR})
 set_tests_properties(bad_inputs PROPERTIES LABELS "input")
 add_test(NAME material_point
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/material_point.py $<TARGET_FILE:ljcz>
@@ -56,3 +57,7 @@ add_test(NAME scene_direct_shear
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_direct_shear.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/direct_shear.prm)
 set_tests_properties(scene_direct_shear PROPERTIES LABELS "scene;friction")
+add_test(NAME scene_mesh
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_mesh.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(scene_mesh PROPERTIES LABELS "scene;mesh")

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Bad inputs stop ljcz before any work (outputs.md, "Errors"; lj-cohesive-law.md section 10).
 
-Usage: bad_inputs.py <path to the ljcz executable>
+Usage: bad_inputs.py <path to the ljcz executable> <repository root>
 
 For every case a small prm file is written into a temporary directory and run. Expected:
 exit code != 0; stderr is exactly one line that names the entry and contains the offending
@@ -56,9 +56,12 @@ def make_mode_I_prm(output, geometry, measure):
 
 
 def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="", scene=True,
-             mode_I=None, measure=None):
+             mode_I=None, measure=None, mesh=None):
     """A material-point prm: `lj` entries go into subsection Lennard-Jones. With `mode_I`
-    (Geometry entries) and `measure`, a Mode-I tension prm instead."""
+    (Geometry entries) and `measure`, a Mode-I tension prm instead; with `mesh` (the
+    arguments of make_mesh_prm), a scene 'mesh' prm."""
+    if mesh is not None:
+        return make_mesh_prm(output, **mesh)
     if mode_I is not None:
         return make_mode_I_prm(output, mode_I, measure)
     lines = []
@@ -80,6 +83,45 @@ def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="
     return "\n".join(lines) + "\n"
 
 
+MESH_PRM = """set Scene = mesh
+set Output directory = {output}
+subsection Mesh
+  set File = {mesh}
+  set Cohesive interfaces = {interfaces}
+end
+subsection Boundary condition 1
+  set Name       = {bottom}
+  set Components = {components}
+  set Value      = 0, 0
+end
+subsection Boundary condition 2
+  set Name       = top
+  set Components = x, y
+  set Value      = {top_value}
+  set Load       = grip
+end
+subsection Stage 1
+  set Load = grip
+end
+"""
+
+# Tiny meshes that gmsh would never write (format 2.2: tag type n_tags physical entity nodes).
+NODES = "$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 0.5 0 0\n$EndNodes\n"
+BAD_MESHES = {
+    "mixed.msh": "$Elements\n2\n1 3 2 1 1 1 2 3 4\n2 2 2 1 1 2 5 3\n$EndElements\n",
+    "inverted.msh": "$Elements\n2\n1 2 2 1 1 1 2 3\n2 2 2 1 1 1 4 3\n$EndElements\n",
+    "degenerate.msh": "$Elements\n2\n1 2 2 1 1 1 2 3\n2 2 2 1 1 1 5 2\n$EndElements\n",
+    "garbage.msh": None,
+}
+
+
+def make_mesh_prm(output, mesh, interfaces="interface", bottom="bottom", components="x, y",
+                  top_value="0, 1"):
+    """A scene 'mesh' prm on `mesh`, the Mode-I block's groups by default."""
+    return MESH_PRM.format(output=output, mesh=mesh, interfaces=interfaces, bottom=bottom,
+                           components=components, top_value=top_value)
+
+
 def contains_value(line, value):
     """The value as written, or (for numbers) a number token in the line equal to it."""
     try:
@@ -90,10 +132,12 @@ def contains_value(line, value):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) != 3:
         print(__doc__)
         return 2
     ljcz = os.path.abspath(sys.argv[1])
+    block = os.path.join(os.path.abspath(sys.argv[2]), "meshes", "mode_I_block.msh")
+    block_geo = os.path.join(os.path.abspath(sys.argv[2]), "meshes", "mode_I_block.geo")
     failures = []
 
     # (case, prm keyword arguments, entry names the line must contain, offending value)
@@ -139,11 +183,40 @@ def main():
         ("measure point outside the body",
          dict(mode_I={}, measure={"First point": "0.05, 0.09", "Second point": "0.05, 0.37"}),
          ["Second point"], "0.37"),
+        # Scene mesh (its meshes are written below into the temporary directory).
+        ("mesh: missing mesh file", dict(mesh=dict(mesh="no-such-mesh.msh")), ["Mesh/File"],
+         "no-such-mesh.msh"),
+        ("mesh: unreadable mesh file", dict(mesh=dict(mesh="garbage.msh")), ["Mesh/File"],
+         "garbage.msh"),
+        ("mesh: physical name not in the mesh (lists its names)",
+         dict(mesh=dict(mesh=block, bottom="bottm")), ["Boundary condition 1/Name", "interface"],
+         "bottm"),
+        ("mesh: interface name that is a boundary", dict(mesh=dict(mesh=block, interfaces="top")),
+         ["Mesh/Cohesive interfaces"], "top"),
+        ("mesh: boundary condition on an interior name",
+         dict(mesh=dict(mesh=block, bottom="interface")), ["Boundary condition 1/Name"],
+         "interface"),
+        ("mesh: boundary condition on a region", dict(mesh=dict(mesh=block, bottom="block")),
+         ["Boundary condition 1/Name"], "block"),
+        ("mesh: z component in a 2D mesh", dict(mesh=dict(mesh=block, components="x, z")),
+         ["Boundary condition 1/Components"], "x, z"),
+        ("mesh: a 3D load on a 2D boundary", dict(mesh=dict(mesh=block, top_value="0, 1, 1")),
+         ["Boundary condition 2/Value"], "0, 1, 1"),
+        ("mesh: mixed cell types", dict(mesh=dict(mesh="mixed.msh", interfaces="")),
+         ["Mesh/File"], "mixed.msh"),
+        ("mesh: inverted cell", dict(mesh=dict(mesh="inverted.msh", interfaces="")),
+         ["Mesh/File"], "inverted.msh"),
+        ("mesh: degenerate cell", dict(mesh=dict(mesh="degenerate.msh", interfaces="")),
+         ["Mesh/File"], "degenerate.msh"),
     ]
 
     with tempfile.TemporaryDirectory(prefix="ljcz-bad-inputs-") as tmp:
         with open(os.path.join(tmp, "no-interface.msh"), "w") as handle:
             handle.write(MESH_WITHOUT_INTERFACE)
+        for name, elements in BAD_MESHES.items():
+            with open(os.path.join(tmp, name), "w") as handle:
+                handle.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n" + NODES + elements
+                             if elements else "this is not a mesh\n")
         for number, (name, arguments, entries, value) in enumerate(cases):
             output = os.path.join(tmp, "out-%02d" % number)
             prm = os.path.join(tmp, "case-%02d.prm" % number)
@@ -180,6 +253,32 @@ def main():
         if set(os.listdir(tmp)) != before:
             problems.append("files were created: %s" % sorted(set(os.listdir(tmp)) - before))
         report("missing prm file", result, problems, failures)
+
+        # A .geo without gmsh on the PATH: a PATH of everything else (the MPI runtime starts
+        # helpers from it).
+        bin_without_gmsh = os.path.join(tmp, "bin")
+        os.mkdir(bin_without_gmsh)
+        for directory in os.environ.get("PATH", "").split(os.pathsep):
+            if os.path.isdir(directory):
+                for name in os.listdir(directory):
+                    link = os.path.join(bin_without_gmsh, name)
+                    if name != "gmsh" and not os.path.lexists(link):
+                        os.symlink(os.path.join(directory, name), link)
+        output = os.path.join(tmp, "out-no-gmsh")
+        prm = os.path.join(tmp, "no-gmsh.prm")
+        with open(prm, "w") as handle:
+            handle.write(make_mesh_prm(output, block_geo))
+        result = t.run(ljcz, prm, timeout=120, cwd=tmp, path=bin_without_gmsh)
+        problems = []
+        if result.returncode == 0:
+            problems.append("exit code 0")
+        if len(result.stderr.splitlines()) != 1:
+            problems.append("stderr has %d lines, expected 1" % len(result.stderr.splitlines()))
+        if "Mesh/File" not in result.stderr or block_geo not in result.stderr or "gmsh" not in result.stderr:
+            problems.append("entry (Mesh/File), value (the .geo) or 'gmsh' missing")
+        if os.path.exists(output):
+            problems.append("output directory was created")
+        report(".geo without gmsh on the PATH", result, problems, failures)
 
         # A good input runs and writes its outputs.
         output = os.path.join(tmp, "out-good")

@@ -29,13 +29,15 @@ def write_prm(base, directory, name, settings=""):
     return path, output
 
 
-def run(ljcz, prm, ranks=1, timeout=600, cwd=None):
+def run(ljcz, prm, ranks=1, timeout=600, cwd=None, path=None):
     """Run ljcz on a prm file (or option, or a list of arguments) under mpirun with
-    `ranks` > 1, in `cwd`; returns the CompletedProcess."""
+    `ranks` > 1, in `cwd`, with the PATH `path` if given; returns the CompletedProcess."""
     command = [ljcz] + ([prm] if isinstance(prm, str) else list(prm))
     # The tests judge what ljcz writes; without /sys (a chroot) the MPI runtime's hardware
     # discovery (hwloc) adds its own complaints to stderr.
     env = dict(os.environ, HWLOC_HIDE_ERRORS="2")
+    if path is not None:
+        env["PATH"] = path
     if ranks > 1:
         command = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(ranks)] + command
         # Containers and CI run as root; Open MPI refuses that unless told.

@@ -437,7 +437,8 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
   figures.dissipation_friction = totals.dissipation_friction * thickness;
   last_slope                   = (std::abs(figures.force) - std::abs(force_before)) /
                std::max(std::abs(figures.load_factor - load_before), 1e-300);
-  if (std::abs(figures.force) > stage_peak.force)
+  const bool new_peak = std::abs(figures.force) > stage_peak.force;
+  if (new_peak)
     {
       stage_peak.forces.resize(loads.size());
       for (unsigned int j = 0; j < loads.size(); ++j)
@@ -469,6 +470,8 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
         measure_gradients[m], measure_load_weights[m], x, loads));
   history.record(row);
 
+  if (dg.description().after_step)
+    dg.description().after_step(new_peak);
   if (output_interval > 0 && n_steps % output_interval == 0)
     write_fields();
 }

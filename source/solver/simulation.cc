@@ -14,12 +14,14 @@ namespace ljcz
 void
 SimulationParameters::declare_parameters(dealii::ParameterHandler &prm,
                                          const std::string        &initial_increment,
-                                         const std::string        &maximum_increment)
+                                         const std::string        &maximum_increment,
+                                         const bool                dimension_entry)
 {
-  prm.declare_entry("Dimension",
-                    "2",
-                    dealii::Patterns::Integer(2, 3),
-                    "Space dimension: 2 (plane strain, per the thickness) or 3 [-].");
+  if (dimension_entry)
+    prm.declare_entry("Dimension",
+                      "2",
+                      dealii::Patterns::Integer(2, 3),
+                      "Space dimension: 2 (plane strain, per the thickness) or 3 [-].");
   prm.declare_entry("Output interval",
                     "0",
                     dealii::Patterns::Integer(0),
@@ -34,9 +36,10 @@ SimulationParameters::declare_parameters(dealii::ParameterHandler &prm,
 }
 
 void
-SimulationParameters::parse_parameters(dealii::ParameterHandler &prm)
+SimulationParameters::parse_parameters(dealii::ParameterHandler &prm, const bool dimension_entry)
 {
-  dimension        = prm.get_integer("Dimension");
+  if (dimension_entry)
+    dimension = prm.get_integer("Dimension");
   output_interval  = prm.get_integer("Output interval");
   output_directory = ljcz::output_directory(prm);
   material.parse_parameters(prm);

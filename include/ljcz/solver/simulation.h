@@ -29,14 +29,16 @@ struct SimulationParameters
   LinearSolverParameters   linear_solver;
   PathFollowingParameters  path_following;
 
-  /// Declare them; the increments' defaults are the scene's.
+  /// Declare them; the increments' defaults are the scene's. Without `dimension_entry`
+  /// the scene takes the dimension from elsewhere (a mesh file).
   static void
   declare_parameters(dealii::ParameterHandler &prm,
                      const std::string        &initial_increment,
-                     const std::string        &maximum_increment);
+                     const std::string        &maximum_increment,
+                     bool                      dimension_entry = true);
 
   void
-  parse_parameters(dealii::ParameterHandler &prm);
+  parse_parameters(dealii::ParameterHandler &prm, bool dimension_entry = true);
 };
 
 /// What a scene reads off a finished run to compute its figures.

@@ -1,0 +1,170 @@
+#include <ljcz/base/parameter_checks.h>
+#include <ljcz/mesh/gmsh_file.h>
+#include <ljcz/mesh/mesh_source.h>
+#include <ljcz/scenes/mesh_scene.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+namespace ljcz::Scenes
+{
+namespace
+{
+/// What the scene keeps of the states it passes: the process zone at the peak and where
+/// the first point passed its peak traction.
+template <int dim> struct CrackRecord
+{
+  double             process_zone_at_peak = 0.;
+  bool               started              = false;
+  dealii::Point<dim> start;
+};
+
+/**
+ * The fracture process zone (doc/meshes.md): the cohesive points past their peak traction
+ * (damage > 0) and not broken. Its size is the sum of their weights: a length per unit
+ * thickness in 2D, an area in 3D.
+ */
+template <int dim>
+double
+process_zone_size(const CohesiveInterface<dim> &interface, MPI_Comm communicator)
+{
+  double size = 0.;
+  for (unsigned int p = 0; p < interface.n_points(); ++p)
+    if (interface.point_damage()[p] > 0. && !interface.trial_histories()[p].broken)
+      size += interface.point_weights()[p];
+  return dealii::Utilities::MPI::sum(size, communicator);
+}
+
+/// The most damaged point over all ranks (the lowest rank's on a tie), if any is damaged.
+template <int dim>
+bool
+most_damaged_point(const CohesiveInterface<dim> &interface,
+                   MPI_Comm                      communicator,
+                   dealii::Point<dim>           &where)
+{
+  double       largest = 0.;
+  unsigned int point   = dealii::numbers::invalid_unsigned_int;
+  for (unsigned int p = 0; p < interface.n_points(); ++p)
+    if (interface.point_damage()[p] > largest)
+      {
+        largest = interface.point_damage()[p];
+        point   = p;
+      }
+  const double overall = dealii::Utilities::MPI::max(largest, communicator);
+  if (!(overall > 0.))
+    return false;
+  const unsigned int rank  = dealii::Utilities::MPI::this_mpi_process(communicator);
+  const unsigned int owner = dealii::Utilities::MPI::min(
+      largest == overall ? rank : dealii::numbers::invalid_unsigned_int, communicator);
+  for (unsigned int d = 0; d < dim; ++d)
+    where[d] = dealii::Utilities::MPI::sum(
+        rank == owner ? interface.point_locations()[point][d] : 0., communicator);
+  return true;
+}
+} // namespace
+
+void
+MeshScene::declare_parameters(dealii::ParameterHandler &prm)
+{
+  SimulationParameters::declare_parameters(prm, "1e-6", "2e-5", false);
+  MeshInputs::declare_parameters(prm);
+}
+
+MeshScene::MeshScene(dealii::ParameterHandler &prm)
+{
+  common.parse_parameters(prm, false);
+  inputs.parse_parameters(prm);
+  const std::string text = Meshes::read_mesh_source(
+      inputs.file, inputs.element_size, "Mesh/File", "Mesh/Element size", MPI_COMM_WORLD);
+  const Meshes::GmshFile file = Meshes::parse_gmsh(text, "Mesh/File", inputs.file);
+  common.dimension            = file.dimension();
+  check_entry(common.dimension == 2 || common.dimension == 3,
+              "Mesh/File",
+              inputs.file,
+              "a mesh of surfaces (2D) or volumes (3D)");
+  if (common.dimension == 2)
+    {
+      mesh_2d   = std::make_unique<MeshModel<2>>(inputs, file, prm);
+      runner_2d = std::make_unique<Simulation<2>>(common, prm);
+    }
+  else
+    {
+      mesh_3d   = std::make_unique<MeshModel<3>>(inputs, file, prm);
+      runner_3d = std::make_unique<Simulation<3>>(common, prm);
+    }
+}
+
+bool
+MeshScene::run()
+{
+  return runner_2d ? run_in(*runner_2d, *mesh_2d) : run_in(*runner_3d, *mesh_3d);
+}
+
+template <int dim>
+bool
+MeshScene::run_in(Simulation<dim> &runner, const MeshModel<dim> &mesh)
+{
+  DGModel<dim> &dg = runner.model();
+  dg.set_mesh(mesh.mesh());
+
+  ModelDescription<dim> description = mesh.description();
+  auto                  record      = std::make_shared<CrackRecord<dim>>();
+  description.after_step            = [&dg, record](const bool new_peak) {
+    const CohesiveInterface<dim> &interface = dg.interface();
+    if (new_peak)
+      record->process_zone_at_peak = process_zone_size(interface, dg.communicator());
+    if (!record->started)
+      record->started = most_damaged_point(interface, dg.communicator(), record->start);
+  };
+
+  const auto figures = [this, record](const RunResults<dim> &results, JsonObject &json) {
+    std::vector<std::tuple<std::string, double, std::string>> values = {
+        {"peak_force", results.peak_force, "N"},
+        {"displacement_at_peak", results.displacement_at_peak, "m"}};
+    if (results.model.interface().totals(results.model.communicator()).area > 0.)
+      {
+        // In 2D a length (the zone's area per the thickness), in 3D an area.
+        values.emplace_back(dim == 2 ? "fpz_length_at_peak" : "fpz_area_at_peak",
+                            record->process_zone_at_peak,
+                            dim == 2 ? "m" : "m^2");
+        values.emplace_back("dissipation_cohesive", results.final_state.dissipation_cohesive, "J");
+      }
+    // Each figure against the experiment under its own name, against the paper as
+    // <name>_vs_paper (as the built-in scenes do).
+    for (const auto &[name, value, unit] : values)
+      {
+        const auto reference = [&, name = name](const MeshInputs::References &source) {
+          for (const auto &[figure, number] : source.values)
+            if (figure == name)
+              return number;
+          return std::numeric_limits<double>::quiet_NaN();
+        };
+        bool plain = true;
+        for (const MeshInputs::References &source : inputs.references)
+          if (source.suffix.empty() && std::isfinite(reference(source)))
+            {
+              json.add_figure(name, value, unit, reference(source), source.name);
+              plain = false;
+            }
+        if (plain)
+          json.add_figure(name, value, unit);
+        for (const MeshInputs::References &source : inputs.references)
+          if (!source.suffix.empty() && std::isfinite(reference(source)))
+            json.add_figure(name + source.suffix, value, unit, reference(source), source.name);
+      }
+    json.add_figure("crack_ratio", results.final_state.crack_ratio, "-");
+    if (record->started)
+      for (unsigned int d = 0; d < dim; ++d)
+        json.add_figure(std::string("crack_start_") + "xyz"[d], record -> start[d], "m");
+  };
+  return runner.run("mesh", description, mesh.stages(), figures);
+}
+
+LJCZ_REGISTER_SCENE(MeshScene,
+                    "mesh",
+                    "any gmsh mesh: cohesive interfaces, materials, boundary conditions and load "
+                    "stages by physical name, all in the prm file (doc/meshes.md)")
+} // namespace ljcz::Scenes

@@ -1,0 +1,224 @@
+#!/usr/bin/env python3
+"""Scene "mesh": the generic path loses nothing, and simplex meshes get the law's figures.
+
+Usage: scene_mesh.py <ljcz> <repository root>
+
+- prm/mode_I_mesh.prm (scene "mesh" on meshes/mode_I_block.msh, the built-in scene's
+  10 x 20 quadrilaterals from gmsh) against prm/mode_I.prm (scene "mode I tension"):
+  every history.csv column of the built-in run, step by step, within 1e-8 of the column's
+  largest value (different cell and dof numbering: round-off only).
+- The same block in unstructured triangles (meshes/mode_I_block_triangles.msh, FE_SimplexDGP):
+  peak traction within 0.2 % of the tensile strength and cohesive dissipation within 0.5 %
+  of G_I x area, both references computed here from the prm's inputs and the mesh's
+  interface length (read from the .msh), the figures from history.csv.
+- A straight interface inclined at the angle of meshes/inclined_interface.msh (30 degrees,
+  read from the .msh) in triangles, pulled along y on rollers: the upper half is free in x,
+  so the interface traction keeps the ratio T_s / T_n = tan(angle) and is uniform. The
+  Lennard-Jones normal and shear tractions depend on the opening and the slip alone
+  (lj-cohesive-law.md section 5), so under that ratio the material point peaks when T_n
+  reaches sigma_t, provided T_s = sigma_t tan(angle) stays below tau_max = 0.4753088
+  sigma_t G_II / G_I and the point is not broken there (checked): the applied stress
+  peaks at sigma_t / cos^2(angle). Peak within 0.2 %; the run stops at half the peak
+  (the upper half, free in x, has no stiffness left across the interface at the end of
+  the softening).
+"""
+
+import math
+import os
+import sys
+import tempfile
+
+import ljcz_testing as t
+
+# lj-cohesive-law.md sections 3-5: l = 2.3785428 G_I / sigma_t, K_s = 0.4205331 sigma_t G_II / G_I,
+# T_s = K_s h(|ds| / l) with h(y) = -f(rho) y / rho, rho = sqrt(r_e^2 + y^2); the normal peak at
+# dn = 0.2890780 G_I / sigma_t; a point breaks where sqrt((r_e + dn / l)^2 + (ds / l)^2) = r_d = 5.
+TAU_MAX_FACTOR = 0.4753088
+R_E = 2. ** (1. / 6.)
+
+
+def slip_at(traction, strength, mode_I, mode_II):
+    """The slip (below the shear peak) at which the Lennard-Jones shear traction is `traction`."""
+    length = 2.3785428 * mode_I / strength
+    stiffness = 0.4205331 * strength * mode_II / mode_I
+    force = lambda r: 24. * (2. * r ** -13 - r ** -7)
+    shear = lambda y: -stiffness * force(math.sqrt(R_E ** 2 + y * y)) * y / math.sqrt(R_E ** 2 + y * y)
+    low, high = 0., 1.576211 / 2.3785428  # the shear peak, in units of l
+    for _ in range(200):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if shear(middle) < traction else (low, middle)
+    return low * length
+
+
+def prm_value(path, key):
+    """The last `set key = value` of a prm file, as a float."""
+    value = None
+    for line in open(path):
+        line = line.split("#")[0].strip()
+        if line.startswith("set ") and "=" in line and line[4:].split("=")[0].strip() == key:
+            value = float(line.split("=", 1)[1])
+    return value
+
+
+def group_nodes(msh, name):
+    """Coordinates of the nodes of physical group `name` of a gmsh 4.1 ASCII file."""
+    lines = open(msh).read().split("\n")
+    section = lambda title: lines.index("$" + title) + 1
+    names = {}
+    start = section("PhysicalNames")
+    for line in lines[start + 1:start + 1 + int(lines[start])]:
+        dim, tag, label = line.split(" ", 2)
+        names[(int(dim), int(tag))] = label.strip('"')
+    tags = [key for key, label in names.items() if label == name]
+    entities = set()
+    start = section("Entities")
+    counts = [int(n) for n in lines[start].split()]
+    row = start + 1
+    for dim, count in enumerate(counts):
+        for line in lines[row:row + count]:
+            fields = line.split()
+            skip = 4 if dim == 0 else 7
+            n_physical = int(fields[skip])
+            physical = [int(f) for f in fields[skip + 1:skip + 1 + n_physical]]
+            if any((dim, p) in tags for p in physical):
+                entities.add((dim, int(fields[0])))
+        row += count
+    coordinates = {}
+    start = section("Nodes")
+    row = start + 1
+    for _ in range(int(lines[start].split()[0])):
+        dim, entity, _, count = (int(f) for f in lines[row].split())
+        node_tags = [int(tag) for tag in lines[row + 1:row + 1 + count]]
+        for k, tag in enumerate(node_tags):
+            coordinates[tag] = [float(x) for x in lines[row + 1 + count + k].split()[:3]]
+        row += 1 + 2 * count
+    nodes = set()
+    start = section("Elements")
+    row = start + 1
+    for _ in range(int(lines[start].split()[0])):
+        dim, entity, _, count = (int(f) for f in lines[row].split())
+        if (dim, entity) in entities:
+            for line in lines[row + 1:row + 1 + count]:
+                nodes.update(int(tag) for tag in line.split()[1:])
+        row += 1 + count
+    return [coordinates[n] for n in sorted(nodes)]
+
+
+def column(header, rows, name):
+    k = header.index(name)
+    return [row[k] for row in rows]
+
+
+def main():
+    ljcz, root = sys.argv[1], sys.argv[2]
+    checks = t.Checks()
+    mesh = lambda name: os.path.join(root, "meshes", name)
+    mode_I_mesh = os.path.join(root, "prm", "mode_I_mesh.prm")
+    with tempfile.TemporaryDirectory(prefix="ljcz-mesh-") as tmp:
+        # 1. The generic path against the built-in scene.
+        prm, builtin = t.write_prm(os.path.join(root, "prm", "mode_I.prm"), tmp, "builtin")
+        result = t.run(ljcz, prm)
+        checks.check(result.returncode == 0, "built-in Mode I: exit %d %s" % (result.returncode, result.stderr.strip()))
+        prm, generic = t.write_prm(mode_I_mesh, tmp, "generic",
+                                   "subsection Mesh\n set File = %s\nend" % mesh("mode_I_block.msh"))
+        result = t.run(ljcz, prm)
+        checks.check(result.returncode == 0, "scene mesh on mode_I_block: exit %d %s" % (result.returncode, result.stderr.strip()))
+        _, header_a, rows_a = t.read_outputs(builtin)
+        summary, header_b, rows_b = t.read_outputs(generic)
+        checks.check(len(rows_a) == len(rows_b), "same number of steps: %d and %d" % (len(rows_a), len(rows_b)))
+        checks.check(header_b == header_a, "the same columns")
+        worst, where = t.largest_relative_difference(header_a, rows_a, rows_b)
+        checks.check(worst <= 1e-8, "histories agree to %.2e (column %s; limit 1e-8)" % (worst, where))
+
+        # The held grip's reaction, reported: a column of its own, equal and opposite.
+        prm, reported = t.write_prm(mode_I_mesh, tmp, "reported",
+                                    "subsection Mesh\n set File = %s\nend\n"
+                                    "subsection Boundary condition 1\n set Value = 0, 1\nend"
+                                    % mesh("mode_I_block.msh"))
+        result = t.run(ljcz, prm)
+        checks.check(result.returncode == 0, "bottom reported: exit %d %s" % (result.returncode, result.stderr.strip()))
+        _, header, rows = t.read_outputs(reported)
+        checks.check(header[:len(header_a)] == header_a and header[len(header_a):] == ["bottom_displacement", "bottom_force"],
+                     "then the bottom grip's columns: %s" % header[len(header_a):])
+        grip, bottom = column(header, rows, "grip_force"), column(header, rows, "bottom_force")
+        balance = max(abs(x + y) for x, y in zip(grip, bottom)) / max(abs(x) for x in grip)
+        checks.check(balance <= 1e-9, "bottom reaction balances the top's: %.2e (limit 1e-9)" % balance)
+
+        # 2. Triangles: peak traction and dissipation against the law's inputs.
+        strength = prm_value(mode_I_mesh, "Tensile strength")
+        energy = prm_value(mode_I_mesh, "Mode I fracture energy")
+        thickness = prm_value(mode_I_mesh, "Thickness")
+        xs = [x for x, _, _ in group_nodes(mesh("mode_I_block_triangles.msh"), "interface")]
+        area = (max(xs) - min(xs)) * thickness
+        prm, output = t.write_prm(mode_I_mesh, tmp, "triangles",
+                                  "subsection Mesh\n set File = %s\nend" % mesh("mode_I_block_triangles.msh"))
+        result = t.run(ljcz, prm)
+        checks.check(result.returncode == 0, "triangles: exit %d %s" % (result.returncode, result.stderr.strip()))
+        summary, header, rows = t.read_outputs(output)
+        checks.check(summary["converged"] and "separation" in summary["message"], "triangles: " + summary["message"])
+        peak = max(abs(f) for f in column(header, rows, "force")) / area
+        error = peak / strength - 1.
+        checks.check(abs(error) <= 2e-3, "triangles: peak traction %.6g Pa vs sigma_t %.6g: %.2e (limit 2e-3)"
+                     % (peak, strength, error))
+        dissipated = column(header, rows, "dissipation_cohesive")[-1]
+        error = dissipated / (energy * area) - 1.
+        checks.check(abs(error) <= 5e-3, "triangles: dissipation %.6g J vs G_I x area %.6g J: %.2e (limit 5e-3)"
+                     % (dissipated, energy * area, error))
+        checks.check(summary["energy_balance_error"] <= 1e-2, "triangles: energy balance %.2e" % summary["energy_balance_error"])
+
+        # 3. An inclined interface: the mixed-mode peak of the material point.
+        inclined = mesh("inclined_interface.msh")
+        points = group_nodes(inclined, "interface")
+        left, right = min(points), max(points)
+        angle = math.atan2(right[1] - left[1], right[0] - left[0])
+        xs = [x for x, _, _ in group_nodes(inclined, "bottom")]
+        width = max(xs) - min(xs)
+        mode_II = prm_value(mode_I_mesh, "Mode II fracture energy")
+        tau_max = TAU_MAX_FACTOR * strength * mode_II / energy
+        # At the normal peak the slip carries sigma_t tan(angle) < tau_max, and the point is
+        # not broken there.
+        shear = strength * math.tan(angle)
+        checks.check(shear < tau_max, "inclined: shear at the normal peak %.3g Pa below tau_max %.3g Pa" % (shear, tau_max))
+        length = 2.3785428 * energy / strength
+        rho = math.hypot(R_E + 0.2890780 * energy / strength / length,
+                         slip_at(shear, strength, energy, mode_II) / length)
+        checks.check(rho < 5., "inclined: rho* = %.3f at the normal peak, below the cut-off 5" % rho)
+        predicted = strength / math.cos(angle) ** 2
+        settings = """
+subsection Mesh
+  set File = %s
+end
+subsection Boundary condition 1
+  set Name = bottom
+  set Type = roller
+end
+subsection Boundary condition 2
+  set Name = top
+  set Type = roller
+  set Load = grip
+end
+subsection Boundary condition 3
+  set Name       = corner
+  set Type       = displacement
+  set Components = x
+  set Value      = 0, 0
+end
+subsection Path following
+  set Stop force fraction = 0.5
+end
+""" % inclined
+        prm, output = t.write_prm(mode_I_mesh, tmp, "inclined", settings)
+        result = t.run(ljcz, prm)
+        checks.check(result.returncode == 0, "inclined: exit %d %s" % (result.returncode, result.stderr.strip()))
+        summary, header, rows = t.read_outputs(output)
+        checks.check(summary["converged"], "inclined: " + summary["message"])
+        peak = max(abs(f) for f in column(header, rows, "force")) / (width * thickness)
+        error = peak / predicted - 1.
+        checks.check(abs(error) <= 2e-3,
+                     "inclined %.2f deg: peak stress %.6g Pa vs sigma_t / cos^2 = %.6g Pa: %.2e (limit 2e-3)"
+                     % (math.degrees(angle), peak, predicted, error))
+    return checks.report()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
