@@ -30,34 +30,9 @@ import tempfile
 
 import ljcz_testing as t
 
-# lj-cohesive-law.md sections 3-5: l = 2.3785428 G_I / sigma_t, K_s = 0.4205331 sigma_t G_II / G_I,
-# T_s = K_s h(|ds| / l) with h(y) = -f(rho) y / rho, rho = sqrt(r_e^2 + y^2); the normal peak at
-# dn = 0.2890780 G_I / sigma_t; a point breaks where sqrt((r_e + dn / l)^2 + (ds / l)^2) = r_d = 5.
-TAU_MAX_FACTOR = 0.4753088
-R_E = 2. ** (1. / 6.)
-
-
-def slip_at(traction, strength, mode_I, mode_II):
+def slip_at(traction, law):
     """The slip (below the shear peak) at which the Lennard-Jones shear traction is `traction`."""
-    length = 2.3785428 * mode_I / strength
-    stiffness = 0.4205331 * strength * mode_II / mode_I
-    force = lambda r: 24. * (2. * r ** -13 - r ** -7)
-    shear = lambda y: -stiffness * force(math.sqrt(R_E ** 2 + y * y)) * y / math.sqrt(R_E ** 2 + y * y)
-    low, high = 0., 1.576211 / 2.3785428  # the shear peak, in units of l
-    for _ in range(200):
-        middle = 0.5 * (low + high)
-        low, high = (middle, high) if shear(middle) < traction else (low, middle)
-    return low * length
-
-
-def prm_value(path, key):
-    """The last `set key = value` of a prm file, as a float."""
-    value = None
-    for line in open(path):
-        line = line.split("#")[0].strip()
-        if line.startswith("set ") and "=" in line and line[4:].split("=")[0].strip() == key:
-            value = float(line.split("=", 1)[1])
-    return value
+    return law.l * t.bisect(lambda y: law.K_s * t.lj_h(y) - traction, 0., t.LJ_Y_PEAK)
 
 
 def group_nodes(msh, name):
@@ -104,11 +79,6 @@ def group_nodes(msh, name):
     return [coordinates[n] for n in sorted(nodes)]
 
 
-def column(header, rows, name):
-    k = header.index(name)
-    return [row[k] for row in rows]
-
-
 def main():
     ljcz, root = sys.argv[1], sys.argv[2]
     checks = t.Checks()
@@ -140,14 +110,15 @@ def main():
         _, header, rows = t.read_outputs(reported)
         checks.check(header[:len(header_a)] == header_a and header[len(header_a):] == ["bottom_displacement", "bottom_force"],
                      "then the bottom grip's columns: %s" % header[len(header_a):])
-        grip, bottom = column(header, rows, "grip_force"), column(header, rows, "bottom_force")
+        grip, bottom = t.column(header, rows, "grip_force"), t.column(header, rows, "bottom_force")
         balance = max(abs(x + y) for x, y in zip(grip, bottom)) / max(abs(x) for x in grip)
         checks.check(balance <= 1e-9, "bottom reaction balances the top's: %.2e (limit 1e-9)" % balance)
 
         # 2. Triangles: peak traction and dissipation against the law's inputs.
-        strength = prm_value(mode_I_mesh, "Tensile strength")
-        energy = prm_value(mode_I_mesh, "Mode I fracture energy")
-        thickness = prm_value(mode_I_mesh, "Thickness")
+        inputs = t.Inputs(ljcz, mode_I_mesh)
+        law_inputs = t.LawInputs(inputs)
+        strength, energy = law_inputs.sigma_t, law_inputs.G_I
+        thickness = inputs.number("Mesh/Thickness")
         xs = [x for x, _, _ in group_nodes(mesh("mode_I_block_triangles.msh"), "interface")]
         area = (max(xs) - min(xs)) * thickness
         prm, output = t.write_prm(mode_I_mesh, tmp, "triangles",
@@ -156,11 +127,11 @@ def main():
         checks.check(result.returncode == 0, "triangles: exit %d %s" % (result.returncode, result.stderr.strip()))
         summary, header, rows = t.read_outputs(output)
         checks.check(summary["converged"] and "separation" in summary["message"], "triangles: " + summary["message"])
-        peak = max(abs(f) for f in column(header, rows, "force")) / area
+        peak = max(abs(f) for f in t.column(header, rows, "force")) / area
         error = peak / strength - 1.
         checks.check(abs(error) <= 2e-3, "triangles: peak traction %.6g Pa vs sigma_t %.6g: %.2e (limit 2e-3)"
                      % (peak, strength, error))
-        dissipated = column(header, rows, "dissipation_cohesive")[-1]
+        dissipated = t.column(header, rows, "dissipation_cohesive")[-1]
         error = dissipated / (energy * area) - 1.
         checks.check(abs(error) <= 5e-3, "triangles: dissipation %.6g J vs G_I x area %.6g J: %.2e (limit 5e-3)"
                      % (dissipated, energy * area, error))
@@ -173,16 +144,15 @@ def main():
         angle = math.atan2(right[1] - left[1], right[0] - left[0])
         xs = [x for x, _, _ in group_nodes(inclined, "bottom")]
         width = max(xs) - min(xs)
-        mode_II = prm_value(mode_I_mesh, "Mode II fracture energy")
-        tau_max = TAU_MAX_FACTOR * strength * mode_II / energy
+        law = law_inputs.lennard_jones()
         # At the normal peak the slip carries sigma_t tan(angle) < tau_max, and the point is
         # not broken there.
         shear = strength * math.tan(angle)
-        checks.check(shear < tau_max, "inclined: shear at the normal peak %.3g Pa below tau_max %.3g Pa" % (shear, tau_max))
-        length = 2.3785428 * energy / strength
-        rho = math.hypot(R_E + 0.2890780 * energy / strength / length,
-                         slip_at(shear, strength, energy, mode_II) / length)
-        checks.check(rho < 5., "inclined: rho* = %.3f at the normal peak, below the cut-off 5" % rho)
+        checks.check(shear < law.tau_max, "inclined: shear at the normal peak %.3g Pa below tau_max %.3g Pa"
+                     % (shear, law.tau_max))
+        rho = math.hypot(t.LJ_R_E + law.peak_opening / law.l, slip_at(shear, law) / law.l)
+        checks.check(rho < t.LJ_R_D, "inclined: rho* = %.3f at the normal peak, below the cut-off %g"
+                     % (rho, t.LJ_R_D))
         predicted = strength / math.cos(angle) ** 2
         settings = """
 subsection Mesh
@@ -212,7 +182,7 @@ end
         checks.check(result.returncode == 0, "inclined: exit %d %s" % (result.returncode, result.stderr.strip()))
         summary, header, rows = t.read_outputs(output)
         checks.check(summary["converged"], "inclined: " + summary["message"])
-        peak = max(abs(f) for f in column(header, rows, "force")) / (width * thickness)
+        peak = max(abs(f) for f in t.column(header, rows, "force")) / (width * thickness)
         error = peak / predicted - 1.
         checks.check(abs(error) <= 2e-3,
                      "inclined %.2f deg: peak stress %.6g Pa vs sigma_t / cos^2 = %.6g Pa: %.2e (limit 2e-3)"
