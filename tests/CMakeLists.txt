@@ -61,3 +61,7 @@ add_test(NAME scene_mesh
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_mesh.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(scene_mesh PROPERTIES LABELS "scene;mesh")
+add_test(NAME scene_scb
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_scb.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(scene_scb PROPERTIES LABELS "scene;mesh")

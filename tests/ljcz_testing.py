@@ -270,6 +270,53 @@ class LennardJones:
 LJ_SHEAR_STRENGTH_FACTOR = LennardJones(1., 1., 1.).tau_max
 
 
+# --- meshes ------------------------------------------------------------------
+
+def gmsh_group_nodes(msh, name):
+    """Coordinates of the nodes of physical group `name` of a gmsh 4.1 ASCII file."""
+    lines = open(msh).read().split("\n")
+    section = lambda title: lines.index("$" + title) + 1
+    names = {}
+    start = section("PhysicalNames")
+    for line in lines[start + 1:start + 1 + int(lines[start])]:
+        dim, tag, label = line.split(" ", 2)
+        names[(int(dim), int(tag))] = label.strip('"')
+    tags = [key for key, label in names.items() if label == name]
+    entities = set()
+    start = section("Entities")
+    counts = [int(n) for n in lines[start].split()]
+    row = start + 1
+    for dim, count in enumerate(counts):
+        for line in lines[row:row + count]:
+            fields = line.split()
+            skip = 4 if dim == 0 else 7
+            n_physical = int(fields[skip])
+            physical = [int(f) for f in fields[skip + 1:skip + 1 + n_physical]]
+            if any((dim, p) in tags for p in physical):
+                entities.add((dim, int(fields[0])))
+        row += count
+    coordinates = {}
+    start = section("Nodes")
+    row = start + 1
+    for _ in range(int(lines[start].split()[0])):
+        dim, entity, _, count = (int(f) for f in lines[row].split())
+        node_tags = [int(tag) for tag in lines[row + 1:row + 1 + count]]
+        for k, tag in enumerate(node_tags):
+            coordinates[tag] = [float(x) for x in lines[row + 1 + count + k].split()[:3]]
+        row += 1 + 2 * count
+    nodes = set()
+    start = section("Elements")
+    row = start + 1
+    for _ in range(int(lines[start].split()[0])):
+        dim, entity, _, count = (int(f) for f in lines[row].split())
+        if (dim, entity) in entities:
+            for line in lines[row + 1:row + 1 + count]:
+                nodes.update(int(tag) for tag in line.split()[1:])
+        row += 1 + count
+    return [coordinates[n] for n in sorted(nodes)]
+
+
+
 # --- figures from history.csv ----------------------------------------------------------
 
 def column(header, rows, name):

@@ -35,50 +35,6 @@ def slip_at(traction, law):
     return law.l * t.bisect(lambda y: law.K_s * t.lj_h(y) - traction, 0., t.LJ_Y_PEAK)
 
 
-def group_nodes(msh, name):
-    """Coordinates of the nodes of physical group `name` of a gmsh 4.1 ASCII file."""
-    lines = open(msh).read().split("\n")
-    section = lambda title: lines.index("$" + title) + 1
-    names = {}
-    start = section("PhysicalNames")
-    for line in lines[start + 1:start + 1 + int(lines[start])]:
-        dim, tag, label = line.split(" ", 2)
-        names[(int(dim), int(tag))] = label.strip('"')
-    tags = [key for key, label in names.items() if label == name]
-    entities = set()
-    start = section("Entities")
-    counts = [int(n) for n in lines[start].split()]
-    row = start + 1
-    for dim, count in enumerate(counts):
-        for line in lines[row:row + count]:
-            fields = line.split()
-            skip = 4 if dim == 0 else 7
-            n_physical = int(fields[skip])
-            physical = [int(f) for f in fields[skip + 1:skip + 1 + n_physical]]
-            if any((dim, p) in tags for p in physical):
-                entities.add((dim, int(fields[0])))
-        row += count
-    coordinates = {}
-    start = section("Nodes")
-    row = start + 1
-    for _ in range(int(lines[start].split()[0])):
-        dim, entity, _, count = (int(f) for f in lines[row].split())
-        node_tags = [int(tag) for tag in lines[row + 1:row + 1 + count]]
-        for k, tag in enumerate(node_tags):
-            coordinates[tag] = [float(x) for x in lines[row + 1 + count + k].split()[:3]]
-        row += 1 + 2 * count
-    nodes = set()
-    start = section("Elements")
-    row = start + 1
-    for _ in range(int(lines[start].split()[0])):
-        dim, entity, _, count = (int(f) for f in lines[row].split())
-        if (dim, entity) in entities:
-            for line in lines[row + 1:row + 1 + count]:
-                nodes.update(int(tag) for tag in line.split()[1:])
-        row += 1 + count
-    return [coordinates[n] for n in sorted(nodes)]
-
-
 def main():
     ljcz, root = sys.argv[1], sys.argv[2]
     checks = t.Checks()
@@ -119,7 +75,7 @@ def main():
         law_inputs = t.LawInputs(inputs)
         strength, energy = law_inputs.sigma_t, law_inputs.G_I
         thickness = inputs.number("Mesh/Thickness")
-        xs = [x for x, _, _ in group_nodes(mesh("mode_I_block_triangles.msh"), "interface")]
+        xs = [x for x, _, _ in t.gmsh_group_nodes(mesh("mode_I_block_triangles.msh"), "interface")]
         area = (max(xs) - min(xs)) * thickness
         prm, output = t.write_prm(mode_I_mesh, tmp, "triangles",
                                   "subsection Mesh\n set File = %s\nend" % mesh("mode_I_block_triangles.msh"))
@@ -139,10 +95,10 @@ def main():
 
         # 3. An inclined interface: the mixed-mode peak of the material point.
         inclined = mesh("inclined_interface.msh")
-        points = group_nodes(inclined, "interface")
+        points = t.gmsh_group_nodes(inclined, "interface")
         left, right = min(points), max(points)
         angle = math.atan2(right[1] - left[1], right[0] - left[0])
-        xs = [x for x, _, _ in group_nodes(inclined, "bottom")]
+        xs = [x for x, _, _ in t.gmsh_group_nodes(inclined, "bottom")]
         width = max(xs) - min(xs)
         law = law_inputs.lennard_jones()
         # At the normal peak the slip carries sigma_t tan(angle) < tau_max, and the point is
