@@ -21,10 +21,14 @@ Usage: scene_mesh.py <ljcz> <repository root>
   peaks at sigma_t / cos^2(angle). Peak within 0.2 %; the run stops at half the peak
   (the upper half, free in x, has no stiffness left across the interface at the end of
   the softening).
+- The block in 3D, unstructured tetrahedra (meshes/mode_I_block_3d.msh): peak traction and
+  dissipation as for the triangles; when gmsh is on the PATH, the same run from the .geo
+  (ljcz meshes it) gives the same history.
 """
 
 import math
 import os
+import shutil
 import sys
 import tempfile
 
@@ -143,6 +147,49 @@ end
         checks.check(abs(error) <= 2e-3,
                      "inclined %.2f deg: peak stress %.6g Pa vs sigma_t / cos^2 = %.6g Pa: %.2e (limit 2e-3)"
                      % (math.degrees(angle), peak, predicted, error))
+
+        # 4. Tetrahedra: the same references over the interface's area.
+        grips = """
+subsection Mesh
+  set File = %s
+  set Element size = 0.05
+end
+subsection Boundary condition 1
+  set Components = x, y, z
+  set Value      = 0, 0, 0
+end
+subsection Boundary condition 2
+  set Components = x, y, z
+  set Value      = 0, 0, 1
+end
+"""
+        points = t.gmsh_group_nodes(mesh("mode_I_block_3d.msh"), "interface")
+        area = ((max(p[0] for p in points) - min(p[0] for p in points))
+                * (max(p[1] for p in points) - min(p[1] for p in points)))
+        prm, output = t.write_prm(mode_I_mesh, tmp, "tetrahedra", grips % mesh("mode_I_block_3d.msh"))
+        result = t.run(ljcz, prm)
+        checks.check(result.returncode == 0, "tetrahedra: exit %d %s" % (result.returncode, result.stderr.strip()))
+        summary, header, rows = t.read_outputs(output)
+        checks.check(summary["converged"] and "separation" in summary["message"], "tetrahedra: " + summary["message"])
+        peak = max(abs(f) for f in t.column(header, rows, "force")) / area
+        error = peak / strength - 1.
+        checks.check(abs(error) <= 2e-3, "tetrahedra: peak traction %.6g Pa vs sigma_t %.6g: %.2e (limit 2e-3)"
+                     % (peak, strength, error))
+        dissipated = t.column(header, rows, "dissipation_cohesive")[-1]
+        error = dissipated / (energy * area) - 1.
+        checks.check(abs(error) <= 5e-3, "tetrahedra: dissipation %.6g J vs G_I x area %.6g J: %.2e (limit 5e-3)"
+                     % (dissipated, energy * area, error))
+        if shutil.which("gmsh"):
+            prm, meshed = t.write_prm(mode_I_mesh, tmp, "tetrahedra-geo", grips % mesh("mode_I_block_3d.geo"))
+            result = t.run(ljcz, prm)
+            checks.check(result.returncode == 0, "tetrahedra from the .geo: exit %d %s"
+                         % (result.returncode, result.stderr.strip()))
+            _, header_geo, rows_geo = t.read_outputs(meshed)
+            worst, where = (t.largest_relative_difference(header, rows, rows_geo) if len(rows) == len(rows_geo)
+                            else (float("inf"), "steps"))
+            checks.check(worst <= 1e-12, "tetrahedra from the .geo: the .msh's history to %.2e (%s)" % (worst, where))
+        else:
+            print("note   gmsh not on the PATH: the .geo run is not checked")
     return checks.report()
 
 
