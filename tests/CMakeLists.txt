@@ -17,7 +17,8 @@ ljcz_add_cxx_test(law_registry "unit;law")
 
 # Input checks and the material-point driver, through the ljcz executable.
 add_test(NAME bad_inputs
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py $<TARGET_FILE:ljcz>)
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR})
 set_tests_properties(bad_inputs PROPERTIES LABELS "input")
 add_test(NAME material_point
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/material_point.py $<TARGET_FILE:ljcz>
@@ -60,3 +61,11 @@ add_test(NAME material_sweep
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/material_sweep.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)
 set_tests_properties(material_sweep PROPERTIES LABELS "scene;friction")
+add_test(NAME scene_mesh
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_mesh.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(scene_mesh PROPERTIES LABELS "scene;mesh")
+add_test(NAME scene_scb
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_scb.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(scene_scb PROPERTIES LABELS "scene;mesh")

@@ -29,13 +29,15 @@ def write_prm(base, directory, name, settings=""):
     return path, output
 
 
-def run(ljcz, prm, ranks=1, timeout=600, cwd=None):
+def run(ljcz, prm, ranks=1, timeout=600, cwd=None, path=None):
     """Run ljcz on a prm file (or option, or a list of arguments) under mpirun with
-    `ranks` > 1, in `cwd`; returns the CompletedProcess."""
+    `ranks` > 1, in `cwd`, with the PATH `path` if given; returns the CompletedProcess."""
     command = [ljcz] + ([prm] if isinstance(prm, str) else list(prm))
     # The tests judge what ljcz writes; without /sys (a chroot) the MPI runtime's hardware
     # discovery (hwloc) adds its own complaints to stderr.
     env = dict(os.environ, HWLOC_HIDE_ERRORS="2")
+    if path is not None:
+        env["PATH"] = path
     if ranks > 1:
         command = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(ranks)] + command
         # Containers and CI run as root; Open MPI refuses that unless told.
@@ -266,6 +268,53 @@ class LennardJones:
 
 # tau_max / (sigma_t G_II / G_I): 0.4753088 in lj-cohesive-law.md section 4.
 LJ_SHEAR_STRENGTH_FACTOR = LennardJones(1., 1., 1.).tau_max
+
+
+# --- meshes ------------------------------------------------------------------
+
+def gmsh_group_nodes(msh, name):
+    """Coordinates of the nodes of physical group `name` of a gmsh 4.1 ASCII file."""
+    lines = open(msh).read().split("\n")
+    section = lambda title: lines.index("$" + title) + 1
+    names = {}
+    start = section("PhysicalNames")
+    for line in lines[start + 1:start + 1 + int(lines[start])]:
+        dim, tag, label = line.split(" ", 2)
+        names[(int(dim), int(tag))] = label.strip('"')
+    tags = [key for key, label in names.items() if label == name]
+    entities = set()
+    start = section("Entities")
+    counts = [int(n) for n in lines[start].split()]
+    row = start + 1
+    for dim, count in enumerate(counts):
+        for line in lines[row:row + count]:
+            fields = line.split()
+            skip = 4 if dim == 0 else 7
+            n_physical = int(fields[skip])
+            physical = [int(f) for f in fields[skip + 1:skip + 1 + n_physical]]
+            if any((dim, p) in tags for p in physical):
+                entities.add((dim, int(fields[0])))
+        row += count
+    coordinates = {}
+    start = section("Nodes")
+    row = start + 1
+    for _ in range(int(lines[start].split()[0])):
+        dim, entity, _, count = (int(f) for f in lines[row].split())
+        node_tags = [int(tag) for tag in lines[row + 1:row + 1 + count]]
+        for k, tag in enumerate(node_tags):
+            coordinates[tag] = [float(x) for x in lines[row + 1 + count + k].split()[:3]]
+        row += 1 + 2 * count
+    nodes = set()
+    start = section("Elements")
+    row = start + 1
+    for _ in range(int(lines[start].split()[0])):
+        dim, entity, _, count = (int(f) for f in lines[row].split())
+        if (dim, entity) in entities:
+            for line in lines[row + 1:row + 1 + count]:
+                nodes.update(int(tag) for tag in line.split()[1:])
+        row += 1 + count
+    return [coordinates[n] for n in sorted(nodes)]
+
 
 
 # --- figures from history.csv ----------------------------------------------------------
