@@ -1,11 +1,11 @@
 /**
  * Throughput of the cohesive laws: evaluations (traction + tangent + energy + trial
- * history) per second on one core, through the virtual interface the assembly uses
+ * state) per second on one core, through the virtual interface the assembly uses
  * (laws created by name from a ParameterHandler, so nothing is devirtualised).
  *
  *   law_throughput [output directory]   writes <dir>/law_throughput.csv (default: .)
  *
- * Each case evaluates a fixed array of 4096 states, each with its own committed history,
+ * Each case evaluates a fixed array of 4096 jumps, each with its own committed state,
  * repeatedly for at least 0.5 s; results are summed into a volatile so that no
  * evaluation can be optimised away.
  */
@@ -39,20 +39,10 @@ create(const std::string &model, const std::string &friction_angle = "0")
 {
   dealii::ParameterHandler prm;
   declare_parameters(prm);
-  const std::string subsection = model == "bilinear" ? "Bilinear" : "Lennard-Jones";
   prm.parse_input_from_string("subsection Cohesive law\n  set Model = " + model +
-                              "\n  subsection " + subsection +
+                              "\n  subsection " + law_subsection(model) +
                               "\n    set Friction angle = " + friction_angle + "\n  end\nend\n");
   return create_cohesive_law<dim>(prm);
-}
-
-double
-constant(const CohesiveLaw<2> &law, const std::string &name)
-{
-  for (const auto &[key, value] : law.constants())
-    if (key == name)
-      return value;
-  return std::nan("");
 }
 
 struct Scales
@@ -112,23 +102,23 @@ measure(const CohesiveLaw<dim>                       &law,
           jumps[i][dim - 1] = pairs[i].second * std::sin(t);
         }
     }
-  const std::vector<History<dim>> histories(pairs.size());
-  History<dim>                    trial;
-  Response<dim>                   response;
+  const std::vector<PointState<dim>> states(pairs.size());
+  PointState<dim>                    trial;
+  Response<dim>                      response;
 
   using clock              = std::chrono::steady_clock;
   double             sum   = 0.;
   unsigned long long count = 0;
   // Warm-up pass (caches, lazily computed shape constants).
   for (unsigned int i = 0; i < jumps.size(); ++i)
-    law.evaluate(jumps[i], histories[i], trial, response);
+    law.evaluate(jumps[i], states[i], trial, response);
   const auto start   = clock::now();
   double     elapsed = 0.;
   do
     {
       for (unsigned int i = 0; i < jumps.size(); ++i)
         {
-          law.evaluate(jumps[i], histories[i], trial, response);
+          law.evaluate(jumps[i], states[i], trial, response);
           sum += response.traction[0] + response.traction[dim - 1] + response.tangent[0][0] +
                  response.tangent[dim - 1][dim - 1] + response.stored_energy +
                  trial.dissipation_cohesive;
@@ -154,11 +144,8 @@ run_dimension(std::vector<Row> &rows)
 {
   for (const std::string model : {"lennard-jones", "bilinear"})
     {
-      const auto   probe = create<2>(model);
-      const Scales S{probe->peak_opening(),
-                     probe->cutoff_opening(),
-                     constant(*probe, "shear_peak_slip"),
-                     constant(*probe, "cutoff_slip")};
+      const LawFigures F = create<2>(model)->figures();
+      const Scales     S{F.peak_opening, F.cutoff_opening, F.peak_slip, F.cutoff_slip};
       for (const std::string kind : {"tension", "shear", "mixed", "compression+friction"})
         {
           std::mt19937_64 engine(12345);

@@ -8,12 +8,11 @@ function(ljcz_add_cxx_test name labels)
   set_tests_properties(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
+ljcz_add_cxx_test(law_conformance "unit;law")
 ljcz_add_cxx_test(law_constants "unit;law")
 ljcz_add_cxx_test(law_peak_and_areas "unit;law")
 ljcz_add_cxx_test(law_tangent "unit;law")
 ljcz_add_cxx_test(law_unloading_energy "unit;law")
-ljcz_add_cxx_test(law_no_nan "unit;law")
-ljcz_add_cxx_test(law_registry "unit;law")
 
 # Input checks and the material-point driver, through the ljcz executable.
 add_test(NAME bad_inputs

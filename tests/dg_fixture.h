@@ -26,11 +26,15 @@ struct BlockOptions
   unsigned int degree             = 1;
 };
 
-inline std::shared_ptr<CohesiveLaws::LennardJones<2>>
+inline std::shared_ptr<CohesiveLaws::ContactLayer<CohesiveLaws::LennardJones<2>>>
 default_law(const double friction_angle = 0.)
 {
-  auto law = std::make_shared<CohesiveLaws::LennardJones<2>>();
-  law->initialize(1e6, 100., 1000., friction_angle, 30., 1., CohesiveLaws::Calibration::exact);
+  auto law = std::make_shared<CohesiveLaws::ContactLayer<CohesiveLaws::LennardJones<2>>>();
+  law->initialize(CohesiveLaws::ContactParameters{friction_angle, 30., 1.},
+                  1e6,
+                  100.,
+                  1000.,
+                  CohesiveLaws::Calibration::exact);
   return law;
 }
 

@@ -26,16 +26,6 @@ namespace
 // Oblique slip direction in the 3D tangent plane (radians from the first tangent axis).
 constexpr double angle = 0.6;
 
-double
-constant(const std::vector<std::pair<std::string, double>> &constants, const std::string &name)
-{
-  for (const auto &[key, value] : constants)
-    if (key == name)
-      return value;
-  CHECK_MSG(false, "constants() lacks " + name);
-  return std::nan("");
-}
-
 template <int dim>
 std::unique_ptr<CohesiveLaw<dim>>
 from_prm(const std::string &text)
@@ -48,15 +38,17 @@ from_prm(const std::string &text)
 
 double max_area_error = 0.;
 
+/// The peaks and areas of `law` against the inputs it was created from.
 template <int dim>
 void
 check_law(const std::string      &name,
           const CohesiveLaw<dim> &law,
           const double            sigma_t,
-          const double            tau_max)
+          const double            tau_max,
+          const double            G_I,
+          const double            G_II)
 {
-  const double G_I = law.mode_I_fracture_energy(), G_II = law.mode_II_fracture_energy();
-  const double cutoff_n = law.cutoff_opening(), cutoff_s = constant(law.constants(), "cutoff_slip");
+  const double cutoff_n = law.figures().cutoff_opening, cutoff_s = law.figures().cutoff_slip;
   dealii::Tensor<1, dim> direction = test::make_jump<dim>(0., 1., angle);
 
   const auto normal = [&](const double dn) {
@@ -73,9 +65,9 @@ check_law(const std::string      &name,
   const double peak_n = test::sampled_max(normal, 0., cutoff_n, 2000);
   const double peak_s = test::sampled_max(shear, 0., cutoff_s, 2000);
   CHECK_REL(peak_n, sigma_t, 1e-9);
-  CHECK_REL(peak_n, law.tensile_strength(), 1e-9);
+  CHECK_REL(peak_n, law.figures().peak_traction, 1e-9);
   CHECK_REL(peak_s, tau_max, 1e-9);
-  CHECK_REL(peak_s, law.shear_strength(), 1e-9);
+  CHECK_REL(peak_s, law.figures().peak_shear_traction, 1e-9);
 
   // Quadrature converged to 1e-12 of the energy (kinks and the jump at the cut-off are
   // bisected until their share is below it); 1e-6 is the required agreement.
@@ -125,15 +117,18 @@ run_dimension()
   };
   for (const Set &set : {Set{1e6, 100., 1000.}, Set{3e7, 50., 20.}})
     {
-      LennardJones<dim> law;
-      law.initialize(set.sigma_t, set.G_I, set.G_II, 0., 30., 1., Calibration::exact);
+      ContactLayer<LennardJones<dim>> law;
+      law.initialize(ContactParameters(), set.sigma_t, set.G_I, set.G_II, Calibration::exact);
       // tau_max = 0.4753088 sigma_t G_II / G_I (spec section 4), to its 7 printed digits:
-      // use the law's value here and check the figure itself in law_constants.
-      CHECK_REL(law.shear_strength(), 0.4753088 * set.sigma_t * set.G_II / set.G_I, 1e-6);
+      // use the law's value here (law_constants derives it independently).
+      const double tau_max = law.figures().peak_shear_traction;
+      CHECK_REL(tau_max, 0.4753088 * set.sigma_t * set.G_II / set.G_I, 1e-6);
       check_law<dim>("lennard-jones " + std::to_string(int(set.sigma_t)) + " Pa",
                      law,
                      set.sigma_t,
-                     law.shear_strength());
+                     tau_max,
+                     set.G_I,
+                     set.G_II);
     }
 
   const auto bilinear = from_prm<dim>("subsection Cohesive law\n"
@@ -146,9 +141,7 @@ run_dimension()
                                       "    set Initial stiffness = 5e12\n"
                                       "  end\n"
                                       "end\n");
-  CHECK_REL(bilinear->mode_I_fracture_energy(), 80., 1e-15); // 0.5 sigma delta_c reproduces G_I
-  CHECK_REL(bilinear->mode_II_fracture_energy(), 450., 1e-15);
-  check_law<dim>("bilinear", *bilinear, 2e6, 3e6);
+  check_law<dim>("bilinear", *bilinear, 2e6, 3e6, 80., 450.);
 }
 
 void

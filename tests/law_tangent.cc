@@ -69,10 +69,10 @@ struct Figures
 
 template <int dim> struct State
 {
-  std::string    category;
-  Tensor<1, dim> jump;
-  History<dim>   old;
-  bool           reversible;
+  std::string     category;
+  Tensor<1, dim>  jump;
+  PointState<dim> old;
+  bool            reversible;
 };
 
 template <int dim>
@@ -93,10 +93,10 @@ tangent_direction(Random &random)
 
 template <int dim>
 Response<dim>
-evaluate(const CohesiveLaw<dim> &law, const Tensor<1, dim> &jump, const History<dim> &old)
+evaluate(const CohesiveLaw<dim> &law, const Tensor<1, dim> &jump, const PointState<dim> &old)
 {
-  History<dim>  trial;
-  Response<dim> response;
+  PointState<dim> trial;
+  Response<dim>   response;
   law.evaluate(jump, old, trial, response);
   return response;
 }
@@ -196,12 +196,12 @@ make_states(const CohesiveLaw<dim> &law,
               shear(c.shear_kind, s, ks);
             }
           while (F.breakage_measure(std::max(dn, 0.), s) > 1. - margin);
-          state.category        = c.name;
-          state.jump            = s * tangent_direction<dim>(random);
-          state.jump[0]         = dn;
-          state.old.max_opening = kn;
-          state.old.max_slip    = ks;
-          state.reversible      = c.reversible;
+          state.category                                     = c.name;
+          state.jump                                         = s * tangent_direction<dim>(random);
+          state.jump[0]                                      = dn;
+          state.old.internal[EnvelopeState::largest_opening] = kn;
+          state.old.internal[EnvelopeState::largest_slip]    = ks;
+          state.reversible                                   = c.reversible;
           states.push_back(state);
         }
     }
@@ -216,12 +216,12 @@ make_states(const CohesiveLaw<dim> &law,
         dn = random(m, 2. * F.cutoff);
       else
         normal(random(0., 1.) < 0.5 || !std::isfinite(F.dn_cap) ? 3 : 4, dn, kappa);
-      state.category             = open ? "broken, open" : "broken, contact";
-      state.jump                 = random(0., 2. * F.cutoff_slip) * tangent_direction<dim>(random);
-      state.jump[0]              = dn;
-      state.old.broken           = true;
-      state.old.max_opening      = F.cutoff;
-      state.old.friction_slip    = state.jump;
+      state.category   = open ? "broken, open" : "broken, contact";
+      state.jump       = random(0., 2. * F.cutoff_slip) * tangent_direction<dim>(random);
+      state.jump[0]    = dn;
+      state.old.broken = true;
+      state.old.internal[EnvelopeState::largest_opening] = F.cutoff;
+      state.old.friction_slip                            = state.jump;
       state.old.friction_slip[0] = 0.; // at rest on the friction surface: stick with zero stress
       state.reversible           = !open || F.mu == 0.;
       if (F.mu == 0.)
@@ -240,11 +240,11 @@ make_states(const CohesiveLaw<dim> &law,
             normal(random(0., 1.) < 0.5 || !std::isfinite(F.dn_cap) ? 3 : 4, dn, kn);
             if (!broken && random(0., 1.) < 0.7)
               shear(1, s, ks);
-            state.old.broken      = broken;
-            state.old.max_opening = broken ? F.cutoff : kn;
-            state.old.max_slip    = ks;
-            state.jump            = s * tangent_direction<dim>(random);
-            state.jump[0]         = dn;
+            state.old.broken                                   = broken;
+            state.old.internal[EnvelopeState::largest_opening] = broken ? F.cutoff : kn;
+            state.old.internal[EnvelopeState::largest_slip]    = ks;
+            state.jump                                         = s * tangent_direction<dim>(random);
+            state.jump[0]                                      = dn;
             const double bound =
                 F.mu * std::abs(evaluate<dim>(law, state.jump, state.old).traction[0]);
             // trial stress k_t (slip - p) of magnitude ratio * bound, away from the limit ratio = 1
@@ -334,8 +334,8 @@ check_law(const std::string      &name,
                       state.jump[0],
                       state.jump[1],
                       state.jump[dim - 1],
-                      state.old.max_opening,
-                      state.old.max_slip);
+                      state.old.internal[EnvelopeState::largest_opening],
+                      state.old.internal[EnvelopeState::largest_slip]);
           for (unsigned int i = 0; i < dim; ++i)
             for (unsigned int j = 0; j < dim; ++j)
               std::printf("      K[%u][%u] = %.10g, finite differences %.10g\n",
@@ -387,9 +387,9 @@ run_dimension(Random &random, Errors &errors)
   const double r_e = std::pow(2., 1. / 6.);
   for (const double angle : {0., 30.})
     {
-      LennardJones<dim> lj;
-      lj.initialize(1e6, 100., 1000., angle, 30., 1., Calibration::exact);
-      const LennardJonesEnvelope &e = lj.curves();
+      ContactLayer<LennardJones<dim>> lj;
+      lj.initialize(ContactParameters{angle, 30., 1.}, 1e6, 100., 1000., Calibration::exact);
+      const LennardJonesEnvelope &e = lj.law().curves();
       Figures                     F;
       F.L    = e.l;
       F.peak = e.peak_opening, F.cutoff = e.cutoff_opening;
@@ -404,8 +404,8 @@ run_dimension(Random &random, Errors &errors)
 
       const auto bl = bilinear<dim>(angle);
       Figures    B;
-      B.L    = bl->peak_opening();
-      B.peak = bl->peak_opening(), B.cutoff = bl->cutoff_opening();
+      B.L    = bl->figures().peak_opening;
+      B.peak = bl->figures().peak_opening, B.cutoff = bl->figures().cutoff_opening;
       B.peak_slip = 2e6 / 1e12, B.cutoff_slip = 2. * 1000. / 2e6;
       B.k0 = 1e12, B.sigma = 1e6, B.dn_cap = -HUGE_VAL;
       B.stick_stiffness = 1e12, B.mu = F.mu;

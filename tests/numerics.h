@@ -224,8 +224,8 @@ template <int dim>
 inline CohesiveLaws::Response<dim>
 evaluate_fresh(const CohesiveLaws::CohesiveLaw<dim> &law, const dealii::Tensor<1, dim> &jump)
 {
-  CohesiveLaws::History<dim>  old, trial;
-  CohesiveLaws::Response<dim> response;
+  CohesiveLaws::PointState<dim> old, trial;
+  CohesiveLaws::Response<dim>   response;
   law.evaluate(jump, old, trial, response);
   return response;
 }

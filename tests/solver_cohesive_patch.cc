@@ -112,11 +112,11 @@ main(int argc, char **argv)
       double       worst = 0., worst_between = 0.;
       for (unsigned int i = 1; i < sparse.size(); ++i)
         {
-          const Row                &row   = sparse[i];
-          const double              delta = row.displacement - row.force * length / (E * area);
-          CohesiveLaws::History<2>  fresh, trial;
-          CohesiveLaws::Response<2> response;
-          dealii::Tensor<1, 2>      jump;
+          const Row                  &row   = sparse[i];
+          const double                delta = row.displacement - row.force * length / (E * area);
+          CohesiveLaws::PointState<2> fresh, trial;
+          CohesiveLaws::Response<2>   response;
+          dealii::Tensor<1, 2>        jump;
           jump[0] = delta;
           law->evaluate(jump, fresh, trial, response);
           const double expected = trial.broken ? 0. : response.traction[0];

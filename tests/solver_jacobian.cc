@@ -35,7 +35,7 @@ check_state(const DGModel<2>                    &model,
 {
   const auto  &curves    = law.curves();
   const auto  &jumps     = model.interface().point_jumps();
-  const auto  &histories = model.interface().trial_histories();
+  const auto  &histories = model.interface().trial_states();
   unsigned int wrong     = 0;
   for (unsigned int p = 0; p < jumps.size(); ++p)
     {
@@ -73,7 +73,7 @@ check_jacobian(const double friction_angle, const bool compression, const double
 
   // A state with the upper half lifted by an opening in softening (or pushed
   // into compression), plus random displacements of every free dof.
-  const auto                            &curves = law->curves();
+  const auto                            &curves = law->law().curves();
   std::mt19937                           random(7);
   std::uniform_real_distribution<double> unit(-1., 1.);
   SparseSystem<2>::VectorType            x;

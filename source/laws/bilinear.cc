@@ -1,6 +1,5 @@
 #include <ljcz/base/parameter_checks.h>
 #include <ljcz/laws/bilinear.h>
-#include <ljcz/laws/contact_parameters.h>
 
 namespace ljcz::CohesiveLaws
 {
@@ -9,7 +8,6 @@ void
 Bilinear<dim>::declare_parameters(dealii::ParameterHandler &prm)
 {
   using dealii::Patterns::Double;
-  prm.enter_subsection("Bilinear");
   prm.declare_entry("Tensile strength", "1e6", Double(0.), "Peak normal traction [Pa]; range > 0.");
   prm.declare_entry("Mode I fracture energy",
                     "100",
@@ -26,25 +24,20 @@ Bilinear<dim>::declare_parameters(dealii::ParameterHandler &prm)
       Double(0.),
       "Slope k0 of the rising branch, normal and shear [Pa/m]; range > 0, and large "
       "enough that the strength is reached before the cut-off: k0 > strength^2 / (2 G).");
-  ContactParameters::declare_parameters(prm, "1");
-  prm.leave_subsection();
 }
 
 template <int dim>
 void
-Bilinear<dim>::parse_parameters(dealii::ParameterHandler &prm)
+Bilinear<dim>::parse_parameters(dealii::ParameterHandler &prm,
+                                const std::string        &path,
+                                const ContactParameters &)
 {
-  const std::string path = "Cohesive law/Bilinear";
-  prm.enter_subsection("Bilinear");
   BilinearCurve &normal = this->envelope.normal, &tangential = this->envelope.tangential;
-  normal.strength        = prm.get_double("Tensile strength");
-  tangential.strength    = prm.get_double("Shear strength");
-  const double      G_I  = prm.get_double("Mode I fracture energy");
-  const double      G_II = prm.get_double("Mode II fracture energy");
-  const double      k0   = prm.get_double("Initial stiffness");
-  ContactParameters contact;
-  contact.parse_parameters(prm, path);
-  prm.leave_subsection();
+  normal.strength     = prm.get_double("Tensile strength");
+  tangential.strength = prm.get_double("Shear strength");
+  const double G_I    = prm.get_double("Mode I fracture energy");
+  const double G_II   = prm.get_double("Mode II fracture energy");
+  const double k0     = prm.get_double("Initial stiffness");
 
   check_entry(normal.strength > 0., path + "/Tensile strength", normal.strength, "> 0 (Pa)");
   check_entry(tangential.strength > 0., path + "/Shear strength", tangential.strength, "> 0 (Pa)");
@@ -62,63 +55,26 @@ Bilinear<dim>::parse_parameters(dealii::ParameterHandler &prm)
               "> strength^2 / (2 G) for both modes (otherwise the peak lies past the cut-off)");
 
   BilinearEnvelope &e = this->envelope;
-  e.k_compression     = contact.compression_factor * k0;
   e.peak_opening      = normal.delta0;
   e.peak_slip         = tangential.delta0;
   e.cutoff_opening    = normal.delta_c;
   e.cutoff_slip       = tangential.delta_c;
   e.secant_opening    = e.peak_opening;
   e.secant_slip       = e.peak_slip;
-  this->set_friction(contact.friction_angle, contact.stick_factor * k0);
-}
 
-template <int dim>
-double
-Bilinear<dim>::tensile_strength() const
-{
-  return this->envelope.normal.strength;
-}
+  this->inputs.tensile_strength        = normal.strength;
+  this->inputs.mode_I_fracture_energy  = G_I;
+  this->inputs.shear_strength          = tangential.strength;
+  this->inputs.mode_II_fracture_energy = G_II;
 
-template <int dim>
-double
-Bilinear<dim>::initial_normal_stiffness() const
-{
-  return this->envelope.normal.strength / this->envelope.normal.delta0;
-}
-
-template <int dim>
-double
-Bilinear<dim>::peak_opening() const
-{
-  return this->envelope.peak_opening;
-}
-
-template <int dim>
-double
-Bilinear<dim>::cutoff_opening() const
-{
-  return this->envelope.cutoff_opening;
-}
-
-template <int dim>
-double
-Bilinear<dim>::mode_I_fracture_energy() const
-{
-  return 0.5 * this->envelope.normal.strength * this->envelope.normal.delta_c;
-}
-
-template <int dim>
-double
-Bilinear<dim>::mode_II_fracture_energy() const
-{
-  return 0.5 * this->envelope.tangential.strength * this->envelope.tangential.delta_c;
-}
-
-template <int dim>
-double
-Bilinear<dim>::shear_strength() const
-{
-  return this->envelope.tangential.strength;
+  LawFigures &curve              = this->law_figures;
+  curve.peak_traction            = normal.strength;
+  curve.initial_normal_stiffness = k0;
+  curve.peak_opening             = e.peak_opening;
+  curve.cutoff_opening           = e.cutoff_opening;
+  curve.peak_shear_traction      = tangential.strength;
+  curve.peak_slip                = e.peak_slip;
+  curve.cutoff_slip              = e.cutoff_slip;
 }
 
 template <int dim>
@@ -127,14 +83,13 @@ Bilinear<dim>::constants() const
 {
   const BilinearEnvelope &e = this->envelope;
   return {{"peak_opening", e.peak_opening},
-          {"k0", initial_normal_stiffness()},
+          {"k0", this->law_figures.initial_normal_stiffness},
           {"cutoff_opening", e.cutoff_opening},
           {"tau_max", e.tangential.strength},
           {"shear_peak_slip", e.peak_slip},
           {"cutoff_slip", e.cutoff_slip},
           {"peak_traction", e.normal.strength},
-          {"mode_II_fracture_energy", mode_II_fracture_energy()},
-          {"friction_coefficient", this->friction_coefficient()}};
+          {"mode_II_fracture_energy", this->inputs.mode_II_fracture_energy}};
 }
 
 template class Bilinear<2>;
@@ -142,6 +97,7 @@ template class Bilinear<3>;
 
 LJCZ_REGISTER_COHESIVE_LAW(Bilinear,
                            "bilinear",
+                           "Bilinear",
                            "linear up to the strength, linear softening to the cut-off, with the "
                            "same breakage, unloading, contact and friction rules (subsection "
                            "Bilinear).")

@@ -11,6 +11,7 @@ namespace
 template <int dim> struct RegisteredLaw
 {
   std::string     name;
+  std::string     subsection;
   std::string     description;
   DeclareFunction declare_parameters;
   Factory<dim>    factory;
@@ -39,14 +40,20 @@ sorted_registry()
 template <int dim>
 void
 register_cohesive_law(const std::string    &name,
+                      const std::string    &subsection,
                       const std::string    &description,
                       const DeclareFunction declare_parameters,
                       const Factory<dim>    factory)
 {
   for (const auto &law : registry<dim>())
-    AssertThrow(law.name != name,
-                dealii::ExcMessage("cohesive law '" + name + "' is registered twice"));
-  registry<dim>().push_back({name, description, declare_parameters, factory});
+    {
+      AssertThrow(law.name != name,
+                  dealii::ExcMessage("cohesive law '" + name + "' is registered twice"));
+      AssertThrow(law.subsection != subsection,
+                  dealii::ExcMessage("cohesive laws '" + law.name + "' and '" + name +
+                                     "' share the subsection '" + subsection + "'"));
+    }
+  registry<dim>().push_back({name, subsection, description, declare_parameters, factory});
 }
 
 std::string
@@ -56,6 +63,18 @@ registered_names()
   for (const auto &law : sorted_registry<2>())
     names += (names.empty() ? "" : "|") + law.name;
   return names;
+}
+
+std::string
+law_subsection(const std::string &name)
+{
+  for (const auto &law : registry<2>())
+    if (law.name == name)
+      return law.subsection;
+  AssertThrow(false,
+              dealii::ExcMessage("Cohesive law/Model = " + name + ": expected one of " +
+                                 registered_names()));
+  return "";
 }
 
 void
@@ -71,7 +90,11 @@ declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry(
       "Model", "lennard-jones", dealii::Patterns::Selection(registered_names()), documentation);
   for (const auto &law : sorted_registry<2>())
-    law.declare_parameters(prm);
+    {
+      prm.enter_subsection(law.subsection);
+      law.declare_parameters(prm);
+      prm.leave_subsection();
+    }
   prm.leave_subsection();
 }
 
@@ -84,7 +107,9 @@ create_cohesive_law(dealii::ParameterHandler &prm)
   for (const auto &law : registry<dim>())
     if (law.name == name)
       {
-        auto created = law.factory(prm);
+        prm.enter_subsection(law.subsection);
+        auto created = law.factory(prm, "Cohesive law/" + law.subsection);
+        prm.leave_subsection();
         prm.leave_subsection();
         return created;
       }
@@ -96,9 +121,11 @@ create_cohesive_law(dealii::ParameterHandler &prm)
 }
 
 template void
-register_cohesive_law<2>(const std::string &, const std::string &, DeclareFunction, Factory<2>);
+register_cohesive_law<2>(
+    const std::string &, const std::string &, const std::string &, DeclareFunction, Factory<2>);
 template void
-register_cohesive_law<3>(const std::string &, const std::string &, DeclareFunction, Factory<3>);
+register_cohesive_law<3>(
+    const std::string &, const std::string &, const std::string &, DeclareFunction, Factory<3>);
 template std::unique_ptr<CohesiveLaw<2>>
 create_cohesive_law<2>(dealii::ParameterHandler &);
 template std::unique_ptr<CohesiveLaw<3>>

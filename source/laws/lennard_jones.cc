@@ -1,5 +1,4 @@
 #include <ljcz/base/parameter_checks.h>
-#include <ljcz/laws/contact_parameters.h>
 #include <ljcz/laws/lennard_jones.h>
 
 #include <cctype>
@@ -157,7 +156,6 @@ void
 LennardJones<dim>::declare_parameters(dealii::ParameterHandler &prm)
 {
   using dealii::Patterns::Double;
-  prm.enter_subsection("Lennard-Jones");
   prm.declare_entry("Tensile strength",
                     "1e6",
                     Double(0.),
@@ -188,22 +186,23 @@ LennardJones<dim>::declare_parameters(dealii::ParameterHandler &prm)
                     "How K, l and K_s follow from sigma_t, G_I, G_II: 'exact' (peak = sigma_t, "
                     "areas = G_I and G_II) or 'paper' (the paper's literal chain of Eqs. 17-45, "
                     "peak 1.0132 sigma_t, normal area 0.99969 G_I).");
-  ContactParameters::declare_parameters(prm, "30");
-  prm.leave_subsection();
 }
 
 template <int dim>
 void
-LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm)
+LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm,
+                                    const std::string        &path,
+                                    const ContactParameters  &contact)
 {
-  const std::string path = "Cohesive law/Lennard-Jones";
   // Which of the two shear inputs the file set: only entries declared as
   // mandatory are tracked, and ParameterHandler reports the unset ones by
-  // their mangled path (non-alphanumerics as _xx hex codes).
-  const auto was_set = [&prm](const std::string &entry) {
+  // their mangled path (non-alphanumerics as _xx hex codes, subsections joined by '.').
+  const auto was_set = [&prm, &path](const std::string &entry) {
     std::string mangled;
-    for (const char c : "Cohesive law.Lennard-Jones." + entry)
-      if (std::isalnum(static_cast<unsigned char>(c)) || c == '.')
+    for (const char c : path + "/" + entry)
+      if (c == '/')
+        mangled += '.';
+      else if (std::isalnum(static_cast<unsigned char>(c)))
         mangled += c;
       else
         {
@@ -214,16 +213,12 @@ LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm)
     return prm.get_entries_wrongly_not_set().count(mangled) == 0;
   };
 
-  prm.enter_subsection("Lennard-Jones");
   const double      tensile_strength = prm.get_double("Tensile strength");
   const double      mode_I_energy    = prm.get_double("Mode I fracture energy");
   double            mode_II_energy   = prm.get_double("Mode II fracture energy");
   const double      tau_max          = prm.get_double("Shear strength");
   const Calibration chosen =
       prm.get("Calibration") == "paper" ? Calibration::paper : Calibration::exact;
-  ContactParameters contact;
-  contact.parse_parameters(prm, path);
-  prm.leave_subsection();
 
   check_entry(tensile_strength > 0., path + "/Tensile strength", tensile_strength, "> 0 (Pa)");
   check_entry(mode_I_energy > 0., path + "/Mode I fracture energy", mode_I_energy, "> 0 (J/m^2)");
@@ -237,81 +232,35 @@ LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm)
   check_entry(
       mode_II_energy > 0., path + "/Mode II fracture energy", mode_II_energy, "> 0 (J/m^2)");
 
-  initialize(tensile_strength,
-             mode_I_energy,
-             mode_II_energy,
-             contact.friction_angle,
-             contact.compression_factor,
-             contact.stick_factor,
-             chosen);
+  initialize(tensile_strength, mode_I_energy, mode_II_energy, chosen, contact);
+  if (tau_max > 0.)
+    this->inputs.shear_strength = tau_max;
 }
 
 template <int dim>
 void
-LennardJones<dim>::initialize(const double      tensile_strength,
-                              const double      mode_I_energy,
-                              const double      mode_II_energy,
-                              const double      friction_angle,
-                              const double      compression_factor,
-                              const double      stick_factor,
-                              const Calibration calibration_)
+LennardJones<dim>::initialize(const double             tensile_strength,
+                              const double             mode_I_energy,
+                              const double             mode_II_energy,
+                              const Calibration        calibration,
+                              const ContactParameters &contact)
 {
-  sigma_t        = tensile_strength;
-  G_I            = mode_I_energy;
-  G_II           = mode_II_energy;
-  calibration    = calibration_;
   this->envelope = LennardJonesEnvelope::calibrate(
-      tensile_strength, mode_I_energy, mode_II_energy, compression_factor, calibration);
-  this->set_friction(friction_angle, stick_factor * this->envelope.k0);
-}
+      tensile_strength, mode_I_energy, mode_II_energy, contact.compression_factor, calibration);
+  const LennardJonesEnvelope &e        = this->envelope;
+  this->inputs.tensile_strength        = tensile_strength;
+  this->inputs.mode_I_fracture_energy  = mode_I_energy;
+  this->inputs.shear_strength          = e.tau_max;
+  this->inputs.mode_II_fracture_energy = mode_II_energy;
 
-template <int dim>
-double
-LennardJones<dim>::tensile_strength() const
-{
-  return this->envelope.strength;
-}
-
-template <int dim>
-double
-LennardJones<dim>::initial_normal_stiffness() const
-{
-  return this->envelope.k0;
-}
-
-template <int dim>
-double
-LennardJones<dim>::peak_opening() const
-{
-  return this->envelope.peak_opening;
-}
-
-template <int dim>
-double
-LennardJones<dim>::cutoff_opening() const
-{
-  return this->envelope.cutoff_opening;
-}
-
-template <int dim>
-double
-LennardJones<dim>::mode_I_fracture_energy() const
-{
-  return G_I;
-}
-
-template <int dim>
-double
-LennardJones<dim>::mode_II_fracture_energy() const
-{
-  return G_II;
-}
-
-template <int dim>
-double
-LennardJones<dim>::shear_strength() const
-{
-  return this->envelope.tau_max;
+  LawFigures &curve              = this->law_figures;
+  curve.peak_traction            = e.strength;
+  curve.initial_normal_stiffness = e.k0;
+  curve.peak_opening             = e.peak_opening;
+  curve.cutoff_opening           = e.cutoff_opening;
+  curve.peak_shear_traction      = e.tau_max;
+  curve.peak_slip                = e.peak_slip;
+  curve.cutoff_slip              = e.cutoff_slip;
 }
 
 template <int dim>
@@ -330,10 +279,9 @@ LennardJones<dim>::constants() const
           {"cutoff_slip", e.cutoff_slip},
           {"secant_unloading_slip", e.secant_slip},
           {"peak_traction", e.strength},
-          {"mode_II_fracture_energy", G_II},
+          {"mode_II_fracture_energy", this->inputs.mode_II_fracture_energy},
           {"compression_cap_opening", e.dn_cap},
-          {"compression_cap_traction", e.at_cap.traction},
-          {"friction_coefficient", this->friction_coefficient()}};
+          {"compression_cap_traction", e.at_cap.traction}};
 }
 
 template class LennardJones<2>;
@@ -341,6 +289,7 @@ template class LennardJones<3>;
 
 LJCZ_REGISTER_COHESIVE_LAW(LennardJones,
                            "lennard-jones",
+                           "Lennard-Jones",
                            "the Lennard-Jones law of Lin et al. (2021), calibrated by tensile "
                            "strength and Mode I and II fracture energies (subsection "
                            "Lennard-Jones).")

@@ -113,7 +113,7 @@ CohesiveInterface<dim>::initialize(const dealii::Mapping<dim>                   
       face_cells.push_back({{face.cell->active_cell_index(), face.neighbor->active_cell_index()}});
     }
 
-  committed.assign(weights.size(), History());
+  committed.assign(weights.size(), PointState());
   trial = committed;
   stored.assign(weights.size(), 0.);
   damage.assign(weights.size(), 0.);
@@ -194,10 +194,7 @@ CohesiveInterface<dim>::advances(MPI_Comm communicator) const
 {
   bool advanced = false;
   for (unsigned int p = 0; p < weights.size() && !advanced; ++p)
-    advanced = trial[p].broken != committed[p].broken ||
-               trial[p].max_opening > committed[p].max_opening ||
-               trial[p].max_slip > committed[p].max_slip ||
-               trial[p].dissipation_friction > committed[p].dissipation_friction;
+    advanced = law->advances(committed[p], trial[p]);
   return dealii::Utilities::MPI::logical_or(advanced, communicator);
 }
 

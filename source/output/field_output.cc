@@ -178,7 +178,7 @@ FieldOutput<dim>::write_interface(const unsigned int index)
                                  traction[0],
                                  shear,
                                  interface.point_damage()[p],
-                                 interface.trial_histories()[p].broken ? 1. : 0.};
+                                 interface.trial_states()[p].broken ? 1. : 0.};
         for (unsigned int f = 0; f < 6; ++f)
           fields[f][face] += values[f] / n_q;
       }

@@ -102,10 +102,10 @@ MaterialPoint::run()
                    "dissipation_friction",
                    "broken"});
 
-  CohesiveLaws::History<2>  committed, trial;
-  CohesiveLaws::Response<2> response;
-  unsigned int              step     = 0;
-  const auto                evaluate = [&](const dealii::Point<2> &jump) {
+  CohesiveLaws::PointState<2> committed, trial;
+  CohesiveLaws::Response<2>   response;
+  unsigned int                step     = 0;
+  const auto                  evaluate = [&](const dealii::Point<2> &jump) {
     law->evaluate(jump, committed, trial, response);
     committed = trial;
     table.write_row({double(step++),

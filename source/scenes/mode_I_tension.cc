@@ -23,14 +23,6 @@ ModeITension::ModeITension(dealii::ParameterHandler &prm) : prm(prm)
 {
   common.parse_parameters(prm);
   block.parse_parameters(prm);
-
-  prm.enter_subsection("Cohesive law");
-  const std::string law_section = prm.get("Model") == "bilinear" ? "Bilinear" : "Lennard-Jones";
-  prm.enter_subsection(law_section);
-  input_strength = prm.get_double("Tensile strength");
-  input_energy   = prm.get_double("Mode I fracture energy");
-  prm.leave_subsection();
-  prm.leave_subsection();
 }
 
 bool
@@ -51,14 +43,15 @@ ModeITension::run_in()
     const MPI_Comm                comm        = results.model.communicator();
     const double                  area        = interface.totals(comm).area * results.thickness;
     const double                  peak_stress = results.peak_force / area;
+    const CohesiveLaws::NominalInputs &inputs = results.model.cohesive_law().nominal_inputs();
     json.add_figure(
-        "peak_traction", peak_stress, "Pa", input_strength, "tensile strength (theory)");
+        "peak_traction", peak_stress, "Pa", inputs.tensile_strength, "tensile strength (theory)");
     json.add_figure(
         "peak_traction_vs_paper", peak_stress, "Pa", paper_peak_traction, "paper (CDEM)");
     json.add_figure("dissipation_cohesive",
                     results.final_state.dissipation_cohesive,
                     "J",
-                    input_energy * area,
+                    inputs.mode_I_fracture_energy * area,
                     "G_I x interface area (theory)");
     // The paper's "middle spring": the cohesive point nearest the centre of the interface.
     const double per_area = interface.dissipation_nearest(block.interface_centre<dim>(), comm);

@@ -32,15 +32,15 @@ PeerBar::run_in()
   const auto figures = [this](const RunResults<dim> &results, JsonObject &json) {
     const double area =
         results.model.interface().totals(results.model.communicator()).area * results.thickness;
-    const CohesiveLaws::CohesiveLaw<dim> &law = results.model.cohesive_law();
+    const CohesiveLaws::LawFigures &law = results.model.cohesive_law().figures();
     // Uniaxial bar (nu = 0): u = H T / E + delta; the peak at delta = peak opening.
     const double u_peak =
-        block.height * law.tensile_strength() / results.model.material().youngs_modulus +
-        law.peak_opening();
+        block.height * law.peak_traction / results.model.material().youngs_modulus +
+        law.peak_opening;
     json.add_figure("peak_traction",
                     results.peak_force / area,
                     "Pa",
-                    law.tensile_strength(),
+                    law.peak_traction,
                     "strength of the law (exact)");
     json.add_figure("displacement_at_peak",
                     results.displacement_at_peak,
@@ -50,7 +50,7 @@ PeerBar::run_in()
     json.add_figure("dissipation_cohesive",
                     results.final_state.dissipation_cohesive,
                     "J",
-                    law.mode_I_fracture_energy() * area,
+                    results.model.cohesive_law().nominal_inputs().mode_I_fracture_energy * area,
                     "G x interface area (exact)");
   };
   return simulation.run("peer bar", description, {block.stage()}, figures);

@@ -96,17 +96,16 @@ ShearBox::ShearBox(dealii::ParameterHandler &prm, const Flavor flavor) : flavor(
               prm.get("Loading/Normal stresses"),
               "at least two values (a line is fitted)");
 
-  // The law's inputs, for the Mohr-Coulomb envelope the direct shear fit is held against.
-  const auto law = CohesiveLaws::create_cohesive_law<2>(prm);
-  friction_angle = std::atan(law->friction_coefficient()) * 180. / M_PI;
-  shear_strength = law->shear_strength();
+  // The law's inputs, for the Mohr-Coulomb envelope the direct shear fit is held against
+  // (and the law checked before the first sample).
+  law_inputs = CohesiveLaws::create_cohesive_law<2>(prm)->nominal_inputs();
 }
 
 ShearBox::Sample
 ShearBox::run_sample(const double normal_stress, const std::string &directory, const bool is_series)
 {
   SimulationParameters parameters = common;
-  parameters.output_directory      = directory;
+  parameters.output_directory     = directory;
   Simulation<2> runner(parameters, prm);
 
   auto &mesh = runner.model().triangulation();
@@ -174,7 +173,7 @@ ShearBox::run_sample(const double normal_stress, const std::string &directory, c
     const InterfaceTotals totals = results.model.interface().totals(results.model.communicator());
     const double          area   = totals.area * thickness;
     sample.peak_shear_stress     = results.peak_force / area;
-    const double mu              = results.model.cohesive_law().friction_coefficient();
+    const double mu              = results.model.cohesive_law().figures().friction_coefficient;
     // The normal stress changes while the block is sheared (the top edge is held in
     // Mode II; the half-edge loads tilt the block): the envelope at the peak's.
     const double normal_at_peak =
@@ -182,7 +181,7 @@ ShearBox::run_sample(const double normal_stress, const std::string &directory, c
     json.add_figure("peak_shear_stress",
                     sample.peak_shear_stress,
                     "Pa",
-                    shear_strength + mu * normal_at_peak,
+                    law_inputs.shear_strength + mu * normal_at_peak,
                     "tau_max + mu sigma_n at the peak (Mohr-Coulomb envelope of the inputs)");
     json.add_figure("normal_stress", normal_stress, "Pa");
     json.add_figure("normal_stress_at_peak", normal_at_peak, "Pa");
@@ -190,7 +189,7 @@ ShearBox::run_sample(const double normal_stress, const std::string &directory, c
       json.add_figure("dissipation_cohesive_per_broken_area",
                       totals.dissipation_cohesive / totals.broken_area,
                       "J/m^2",
-                      results.model.cohesive_law().mode_II_fracture_energy(),
+                      law_inputs.mode_II_fracture_energy,
                       "G_II");
     json.add_figure("dissipation_friction", results.final_state.dissipation_friction, "J");
     json.add_figure("crack_ratio", results.final_state.crack_ratio, "-");
@@ -269,12 +268,12 @@ ShearBox::run()
       figures.add_figure("friction_angle_vs_inputs",
                          angle,
                          "degree",
-                         friction_angle,
+                         law_inputs.friction_angle,
                          "input friction angle (Mohr-Coulomb envelope of the inputs)");
       figures.add_figure("cohesion_vs_inputs",
                          cohesion,
                          "Pa",
-                         shear_strength,
+                         law_inputs.shear_strength,
                          "tau_max of the law (Mohr-Coulomb envelope of the inputs)");
       JsonObject summary;
       summary.add("scene", "direct shear")

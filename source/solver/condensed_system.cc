@@ -9,7 +9,7 @@ template <int dim>
 CondensedSystem<dim>::CondensedSystem(DGModel<dim> &model)
     : dg(model), comm(model.communicator()), n_loads(model.description().n_loads), unknowns(model),
       bulk(model, unknowns),
-      woodbury(bulk.S_cc(), unknowns, model.cohesive_law().initial_normal_stiffness()),
+      woodbury(bulk.S_cc(), unknowns, model.cohesive_law().figures().initial_normal_stiffness),
       S_norm(bulk.S_cc().linfty_norm())
 {
   const unsigned int n_c = unknowns.size();

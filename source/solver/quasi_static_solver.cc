@@ -107,8 +107,8 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
               dealii::ExcMessage("internal: a servo needs another, displacement load"));
 
   control.start_stage(stage,
-                      std::max(dg.cohesive_law().mode_I_fracture_energy(),
-                               dg.cohesive_law().mode_II_fracture_energy()) *
+                      std::max(dg.cohesive_law().nominal_inputs().mode_I_fracture_energy,
+                               dg.cohesive_law().nominal_inputs().mode_II_fracture_energy) *
                           dg.interface().totals(dg.communicator()).area * thickness);
   // The peak, the slope and the force columns are those of this stage's load.
   stage_peak    = PeakRecord();

@@ -29,7 +29,6 @@ struct BilinearEnvelope
 {
   BilinearCurve normal;
   BilinearCurve tangential;
-  double        k_compression = 0.;
 
   double peak_opening   = 0.;
   double peak_slip      = 0.;
@@ -43,12 +42,6 @@ struct BilinearEnvelope
   tension(const double dn) const
   {
     return normal(dn);
-  }
-
-  Branch
-  compression(const double dn) const
-  {
-    return {k_compression * dn, k_compression, 0.5 * k_compression * dn * dn};
   }
 
   Branch
@@ -75,8 +68,9 @@ struct BilinearEnvelope
 
 /**
  * Bilinear law (linear to the strength, linear softening), with the same
- * irreversibility, breakage, contact and friction rules as the LJ law, so
- * scenes can compare laws. Normal and shear curves share the initial stiffness.
+ * irreversibility and breakage rules as the LJ law, so scenes can compare laws. Normal and
+ * shear curves share the initial stiffness; in compression the layer's linear contact
+ * (f_cap k0).
  */
 template <int dim> class Bilinear : public EnvelopeLaw<dim, BilinearEnvelope>
 {
@@ -85,24 +79,12 @@ public:
   declare_parameters(dealii::ParameterHandler &prm);
 
   void
-  parse_parameters(dealii::ParameterHandler &prm);
+  parse_parameters(dealii::ParameterHandler &prm,
+                   const std::string        &path,
+                   const ContactParameters  &contact);
 
-  double
-  tensile_strength() const override;
-  double
-  initial_normal_stiffness() const override;
-  double
-  peak_opening() const override;
-  double
-  cutoff_opening() const override;
-  double
-  mode_I_fracture_energy() const override;
-  double
-  mode_II_fracture_energy() const override;
-  double
-  shear_strength() const override;
   std::vector<std::pair<std::string, double>>
-  constants() const override;
+  constants() const;
 };
 } // namespace ljcz::CohesiveLaws
 

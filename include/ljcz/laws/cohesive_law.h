@@ -4,45 +4,61 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/tensor.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 /**
- * Cohesive traction laws ("user materials") evaluated at one face quadrature
- * point. Laws register themselves by name, like ASPECT's material models; a
- * prm file picks one with `set Model = ...` in `subsection Cohesive law`.
+ * Cohesive traction laws ("user materials") evaluated at one face quadrature point.
+ *
+ * The assembly sees a CohesiveLaw: the local jump and the point's committed state in,
+ * traction, tangent, energies and the trial state out. The split follows MOOSE's
+ * (jump -> local traction -> global traction -> kernel): CohesiveInterface turns dofs into
+ * the local jump and tractions back into residuals; below it, every law is a bond law (its
+ * intact traction, tangent, energy and its own state) under the contact layer
+ * (contact_layer.h), which adds what does not depend on the bond: contact in compression,
+ * Coulomb friction, and the bookkeeping of broken points.
+ *
+ * Laws register themselves by name, like ASPECT's material models; a prm file picks one
+ * with `set Model = ...` in `subsection Cohesive law`.
  */
 namespace ljcz::CohesiveLaws
 {
 using dealii::Tensor;
 
+/// How many internal variables a law may keep at each point.
+inline constexpr unsigned int n_internal_variables = 2;
+
+/// A law's own state at one point, interpreted by the law alone; all zero at a virgin point.
+using InternalVariables = std::array<double, n_internal_variables>;
+
 /**
- * History of one face quadrature point. The assembly hands the committed
- * history to the law, which writes a trial history; the trial becomes the
- * committed one only when the load step converges.
+ * State of one face quadrature point. The assembly hands the committed state to the law,
+ * which writes a trial state; the trial becomes the committed one only when the load step
+ * converges.
  *
- * All vectors are in the local interface frame: component 0 is the normal
- * opening (positive = separation), components 1..dim-1 the slips.
+ * All vectors are in the local interface frame: component 0 is the normal opening
+ * (positive = separation), components 1..dim-1 the slips.
  */
-template <int dim> struct History
+template <int dim> struct PointState
 {
-  /// Largest opening reached, kappa_n.
-  double max_opening = 0.;
-  /// Largest slip magnitude reached, kappa_s.
-  double max_slip = 0.;
+  /// The bond law's variables (the LJ law's largest opening and slip, ...).
+  InternalVariables internal = {};
+
+  // The rest is kept by the contact layer, alike for every law.
   /// Permanent: a broken point carries only contact and friction.
   bool broken = false;
-  /// Plastic (frictional) slip; component 0 is always zero.
-  Tensor<1, dim> friction_slip;
-  /// Cohesive energy dissipated per unit area so far (J/m^2).
+  /// Cohesive energy dissipated per unit area so far, breakage included (J/m^2).
   double dissipation_cohesive = 0.;
   /// Frictional energy dissipated per unit area so far (J/m^2).
   double dissipation_friction = 0.;
+  /// Plastic (frictional) slip; component 0 is always zero.
+  Tensor<1, dim> friction_slip;
 };
 
-/// What one evaluation returns besides the trial history.
+/// What one evaluation returns besides the trial state.
 template <int dim> struct Response
 {
   /// Traction on the upper face in the local frame (positive normal = tension), Pa.
@@ -53,6 +69,50 @@ template <int dim> struct Response
   double stored_energy = 0.;
   /// 0 up to the peak, 1 at the cut-off (progress through softening), for output.
   double damage = 0.;
+  /// The point opens along the softening branch of its normal curve, beyond its history
+  /// (its normal tangent is negative there): what the assembly's secant option replaces.
+  bool opening_softens = false;
+};
+
+/**
+ * The strengths and energies a law was set up with, as the input gave them (or, where a law
+ * derives one from the others, as derived: the LJ law's shear strength from G_II). Scenes
+ * hold their results against these and never read a law's subsection.
+ */
+struct NominalInputs
+{
+  /// sigma_t, Pa.
+  double tensile_strength = 0.;
+  /// G_I, J/m^2.
+  double mode_I_fracture_energy = 0.;
+  /// tau_max: peak shear traction without friction and without normal traction, Pa.
+  double shear_strength = 0.;
+  /// G_II, J/m^2.
+  double mode_II_fracture_energy = 0.;
+  /// Coulomb friction angle, degree.
+  double friction_angle = 0.;
+};
+
+/// Figures of the calibrated curves: what solvers scale with and tests probe.
+struct LawFigures
+{
+  /// Largest normal traction of the virgin curve, Pa (sigma_t, or 1.0132 sigma_t with the
+  /// LJ law's 'paper' calibration).
+  double peak_traction = 0.;
+  /// Initial normal stiffness k0, Pa/m (scales penalties and first steps).
+  double initial_normal_stiffness = 0.;
+  /// Opening at the peak normal traction, m.
+  double peak_opening = 0.;
+  /// Opening at which a point breaks in pure Mode I, m.
+  double cutoff_opening = 0.;
+  /// Largest shear traction of the virgin curve without friction, Pa.
+  double peak_shear_traction = 0.;
+  /// Slip at the peak shear traction, m.
+  double peak_slip = 0.;
+  /// Slip at which a point breaks in pure Mode II, m.
+  double cutoff_slip = 0.;
+  /// tan(friction angle); 0 means the law never computes friction.
+  double friction_coefficient = 0.;
 };
 
 template <int dim> class CohesiveLaw
@@ -61,66 +121,60 @@ public:
   virtual ~CohesiveLaw() = default;
 
   /**
-   * Evaluate at the local jump, starting from the committed history `old`.
-   * Writes the trial history (with updated dissipation) and the response.
+   * Evaluate at the local jump, starting from the committed state `old`.
+   * Writes the trial state (with updated dissipation) and the response.
    */
   virtual void
-  evaluate(const Tensor<1, dim> &jump,
-           const History<dim>   &old,
-           History<dim>         &trial,
-           Response<dim>        &response) const = 0;
+  evaluate(const Tensor<1, dim>  &jump,
+           const PointState<dim> &old,
+           PointState<dim>       &trial,
+           Response<dim>         &response) const = 0;
 
-  /// Peak normal traction, Pa.
-  virtual double
-  tensile_strength() const = 0;
-
-  /// Initial normal stiffness k0, Pa/m (scales penalties and first steps).
-  virtual double
-  initial_normal_stiffness() const = 0;
-
-  /// Opening at the peak normal traction, m.
-  virtual double
-  peak_opening() const = 0;
-
-  /// Opening at which a point breaks in pure Mode I, m.
-  virtual double
-  cutoff_opening() const = 0;
-
-  /// Mode I fracture energy, J/m^2.
-  virtual double
-  mode_I_fracture_energy() const = 0;
-
-  /// Mode II fracture energy, J/m^2.
-  virtual double
-  mode_II_fracture_energy() const = 0;
-
-  /// Peak shear traction without friction, Pa.
-  virtual double
-  shear_strength() const = 0;
-
-  /// tan(friction angle); 0 means the law never computes friction.
-  virtual double
-  friction_coefficient() const = 0;
+  /// Does `trial` go beyond `committed`: an intact point opened or slipped past its
+  /// history, a point broke or slid in friction? False for elastic unloading.
+  virtual bool
+  advances(const PointState<dim> &committed, const PointState<dim> &trial) const = 0;
 
   /// Calibrated constants, by name, for summary.json.
   virtual std::vector<std::pair<std::string, double>>
   constants() const = 0;
+
+  const NominalInputs &
+  nominal_inputs() const
+  {
+    return inputs;
+  }
+
+  const LawFigures &
+  figures() const
+  {
+    return law_figures;
+  }
+
+protected:
+  NominalInputs inputs;
+  LawFigures    law_figures;
 };
 
-/// Signature of a law's own parameter declaration (it enters its own subsection).
+/// A law's parameter declaration, called inside its subsection.
 using DeclareFunction = void (*)(dealii::ParameterHandler &);
 
+/// A law's creation from parsed parameters, called inside its subsection; `path` names the
+/// subsection in error messages.
 template <int dim>
-using Factory = std::unique_ptr<CohesiveLaw<dim>> (*)(dealii::ParameterHandler &);
+using Factory = std::unique_ptr<CohesiveLaw<dim>> (*)(dealii::ParameterHandler &,
+                                                      const std::string &path);
 
 template <int dim>
 void
 register_cohesive_law(const std::string &name,
+                      const std::string &subsection,
                       const std::string &description,
                       DeclareFunction    declare_parameters,
                       Factory<dim>       factory);
 
-/// Declare `subsection Cohesive law` with the Model selection and every registered law's entries.
+/// Declare `subsection Cohesive law` with the Model selection and every registered law's
+/// subsection.
 void
 declare_parameters(dealii::ParameterHandler &prm);
 
@@ -133,39 +187,9 @@ create_cohesive_law(dealii::ParameterHandler &prm);
 std::string
 registered_names();
 
-namespace internal
-{
-template <class Law> struct Registrar
-{
-  Registrar(const char *name, const char *description)
-  {
-    register_cohesive_law<Law::dimension>(
-        name,
-        description,
-        &Law::declare_parameters,
-        [](dealii::ParameterHandler &prm) -> std::unique_ptr<CohesiveLaw<Law::dimension>> {
-          auto law = std::make_unique<Law>();
-          law->parse_parameters(prm);
-          return law;
-        });
-  }
-};
-} // namespace internal
+/// The subsection of `Cohesive law` that holds the entries of the law registered as `name`.
+std::string
+law_subsection(const std::string &name);
 } // namespace ljcz::CohesiveLaws
-
-/**
- * Register a law class template (instantiated for dim = 2 and 3) under a name.
- * The class needs `static constexpr int dimension`, `static void
- * declare_parameters(ParameterHandler &)` and `void parse_parameters(ParameterHandler &)`;
- * both are called inside `subsection Cohesive law`.
- */
-#define LJCZ_REGISTER_COHESIVE_LAW(classname, name, description)                                   \
-  namespace                                                                                        \
-  {                                                                                                \
-  const ::ljcz::CohesiveLaws::internal::Registrar<classname<2>>                                    \
-      ljcz_registrar_##classname##_2(name, description);                                           \
-  const ::ljcz::CohesiveLaws::internal::Registrar<classname<3>>                                    \
-      ljcz_registrar_##classname##_3(name, description);                                           \
-  }
 
 #endif

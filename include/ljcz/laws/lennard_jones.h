@@ -128,26 +128,29 @@ struct LennardJonesEnvelope
 /**
  * The Lennard-Jones cohesive law of Lin et al. (2021), as corrected in
  * lj-cohesive-law.md: energy-consistent tension (Eq. 44 form), shear with
- * the pair distance rho (Eq. 45 corrected), breakage when rho* reaches r_d.
+ * the pair distance rho (Eq. 45 corrected), breakage when rho* reaches r_d;
+ * its compression follows the LJ curve up to the cap.
  */
 template <int dim> class LennardJones : public EnvelopeLaw<dim, LennardJonesEnvelope>
 {
 public:
+  static constexpr const char *default_compression_factor = "30";
+
   static void
   declare_parameters(dealii::ParameterHandler &prm);
 
   void
-  parse_parameters(dealii::ParameterHandler &prm);
+  parse_parameters(dealii::ParameterHandler &prm,
+                   const std::string        &path,
+                   const ContactParameters  &contact);
 
   /// Set up directly (tests, benchmarks); the prm route checks the inputs first.
   void
-  initialize(double      tensile_strength,
-             double      mode_I_energy,
-             double      mode_II_energy,
-             double      friction_angle,
-             double      compression_factor,
-             double      stick_factor,
-             Calibration calibration);
+  initialize(double                   tensile_strength,
+             double                   mode_I_energy,
+             double                   mode_II_energy,
+             Calibration              calibration,
+             const ContactParameters &contact);
 
   const LennardJonesEnvelope &
   curves() const
@@ -155,28 +158,15 @@ public:
     return this->envelope;
   }
 
-  double
-  tensile_strength() const override;
-  double
-  initial_normal_stiffness() const override;
-  double
-  peak_opening() const override;
-  double
-  cutoff_opening() const override;
-  double
-  mode_I_fracture_energy() const override;
-  double
-  mode_II_fracture_energy() const override;
-  double
-  shear_strength() const override;
-  std::vector<std::pair<std::string, double>>
-  constants() const override;
+  /// The LJ branch in compression, capped (the contact law after breakage too).
+  Branch
+  contact(const double dn) const
+  {
+    return this->envelope.compression(dn);
+  }
 
-private:
-  double      sigma_t     = 0.;
-  double      G_I         = 0.;
-  double      G_II        = 0.;
-  Calibration calibration = Calibration::exact;
+  std::vector<std::pair<std::string, double>>
+  constants() const;
 };
 } // namespace ljcz::CohesiveLaws
 

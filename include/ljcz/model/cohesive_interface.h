@@ -48,7 +48,7 @@ struct InterfaceTotals
 };
 
 /**
- * The cohesive faces and their quadrature-point histories. The geometry of
+ * The cohesive faces and the states of their quadrature points. The geometry of
  * every point is computed once: its weight and, for each face dof, the
  * vector b such that the local jump (opening, slips) is sum_j b_j u_j, with
  * the jump taken as u(cell 1) - u(cell 0) and the normal pointing out of cell 0.
@@ -58,8 +58,8 @@ struct InterfaceTotals
 template <int dim> class CohesiveInterface
 {
 public:
-  using History  = CohesiveLaws::History<dim>;
-  using Response = CohesiveLaws::Response<dim>;
+  using PointState = CohesiveLaws::PointState<dim>;
+  using Response   = CohesiveLaws::Response<dim>;
 
   void
   initialize(const dealii::Mapping<dim>                           &mapping,
@@ -94,7 +94,7 @@ public:
 
   /**
    * Evaluate the law at every point with the dof values given by
-   * `value(global index)`, writing trial histories. For each face
+   * `value(global index)`, writing trial states. For each face
    * `sink(face, local_residual, local_tangent)` receives its contribution
    * (the tangent only when `with_tangent`), ordered as dofs_of_face(face).
    */
@@ -200,8 +200,9 @@ public:
   {
     return damage;
   }
-  const std::vector<History> &
-  trial_histories() const
+  /// The trial state of each point (the last evaluated one).
+  const std::vector<PointState> &
+  trial_states() const
   {
     return trial;
   }
@@ -253,8 +254,8 @@ private:
 
   std::vector<double>                 weights;
   std::vector<dealii::Point<dim>>     locations;
-  std::vector<History>                committed;
-  std::vector<History>                trial;
+  std::vector<PointState>             committed;
+  std::vector<PointState>             trial;
   std::vector<double>                 stored;
   std::vector<double>                 damage;
   std::vector<dealii::Tensor<1, dim>> jumps;
@@ -298,8 +299,7 @@ CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent,
           stored[point]    = response.stored_energy;
           damage[point]    = response.damage;
 
-          if (secant_softening && !trial[point].broken && jump[0] > law->peak_opening() &&
-              jump[0] >= committed[point].max_opening)
+          if (secant_softening && response.opening_softens)
             {
               for (unsigned int d = 0; d < dim; ++d)
                 response.tangent[0][d] = 0.;

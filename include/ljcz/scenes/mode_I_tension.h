@@ -32,7 +32,6 @@ private:
   dealii::ParameterHandler &prm;
   SimulationParameters      common;
   TensionBlock              block;
-  double                    input_strength, input_energy;
 };
 } // namespace ljcz::Scenes
 

@@ -1,8 +1,9 @@
 #ifndef ljcz_scenes_shear_box_h
 #define ljcz_scenes_shear_box_h
 
-#include <ljcz/solver/simulation.h>
+#include <ljcz/laws/cohesive_law.h>
 #include <ljcz/scenes/scene.h>
+#include <ljcz/solver/simulation.h>
 
 #include <vector>
 
@@ -48,11 +49,11 @@ private:
 
   Flavor                    flavor;
   dealii::ParameterHandler &prm;
-  SimulationParameters     common;
+  SimulationParameters      common;
   double                    width, height, thickness, interface_height, maximum_shear_displacement;
   unsigned int              cells_x, cells_y;
   std::vector<double>       normal_stresses;
-  double                    friction_angle, shear_strength;
+  CohesiveLaws::NominalInputs law_inputs;
 };
 
 /// Scene "mode II shear" (scenes.md section 3, the paper's 4.2.2).
