@@ -11,6 +11,7 @@ endfunction()
 ljcz_add_cxx_test(law_conformance "unit;law")
 ljcz_add_cxx_test(law_constants "unit;law")
 ljcz_add_cxx_test(law_peak_and_areas "unit;law")
+ljcz_add_cxx_test(law_shear_in_tension "unit;law")
 ljcz_add_cxx_test(law_tangent "unit;law")
 ljcz_add_cxx_test(law_unloading_energy "unit;law")
 

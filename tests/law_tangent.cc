@@ -372,6 +372,9 @@ bilinear(const double friction_angle)
                               "    set Mode II fracture energy = 1000\n"
                               "    set Initial stiffness = 1e12\n"
                               "    set Compression stiffness factor = 3\n"
+                              // The paper's law, as the LJ one here (initialize()): the
+                              // Mohr-Coulomb option's tangent is law_conformance's.
+                              "    set Shear strength in tension = independent\n"
                               "    set Friction angle = " +
                               std::to_string(friction_angle) +
                               "\n"

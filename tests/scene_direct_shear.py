@@ -18,13 +18,14 @@ Usage: scene_direct_shear.py <ljcz> <prm/direct_shear.prm>
    change of the steps that bracket each of them (a smooth maximum lies within it).
    Slip control once sheared the box backwards (the interface slips by Poisson's effect
    in stage 1, and the most slipped point set the sense): 24.7 degrees, 2.52 MPa.
-4. The fit stays where the model puts it, 34.7 degrees and 2.98 MPa (1 %: the peaks are
-   resolved to about 0.1 %). The inputs' envelope, 2.95 MPa + tan(39) sigma_n, is not the
-   average's: at low normal stress the half-edge loads put the middle of the interface in
-   tension and the ends in extra compression, where friction adds tan(39) x 0.37 MPa at
-   sigma_n = 0 (no tension is left from 0.8 MPa on), while 94-97 % of the cohesion is
-   mobilised at the peak (failure is progressive). The issue's target (the experiment's
-   38.8 degrees and 2.81 MPa within 5 %) is not met; see doc/solver.md, Known limits.
+4. The fitted line is the inputs' Mohr-Coulomb envelope, tau_max + tan(phi) sigma_n, computed
+   here from the prm (tau_max = Shear strength, phi = Friction angle): within 5 % in angle and
+   in cohesion, for the prm's 39 degrees and, with everything else the same, for 25 and 45
+   degrees. With `Shear strength in tension = mohr-coulomb` (the default) the interface's
+   strength follows that line where the half-edge loads put it in tension as well as where
+   they compress it, so the average of the point-wise envelope is the line itself; with
+   `independent` the tension side keeps tau_max, and the fit at 39 degrees lies outside
+   5 % (checked: the option is what closes it).
 """
 
 import csv
@@ -144,8 +145,39 @@ def main():
     angle = math.degrees(math.atan(slope))
     checks.check(abs(figures["friction_angle"]["value"] - angle) <= 1e-9 * angle, "fitted angle %.4f deg" % angle)
     checks.check(abs(figures["cohesion"]["value"] - cohesion) <= 1e-9 * cohesion, "fitted cohesion %.6g Pa" % cohesion)
-    checks.check(abs(angle - 34.73) <= 0.01 * 34.73, "angle %.2f deg (this version: 34.73)" % angle)
-    checks.check(abs(cohesion - 2.981e6) <= 0.01 * 2.981e6, "cohesion %.4g Pa (this version: 2.981e6)" % cohesion)
+    inputs = t.Inputs(ljcz, base)
+    tau_max = t.LawInputs(inputs).tau_max
+    prm_angle = inputs.number("Cohesive law/Lennard-Jones/Friction angle")
+    fits = {prm_angle: (angle, cohesion)}
+    with tempfile.TemporaryDirectory(prefix="ljcz-direct-shear-angles-") as tmp:
+        for phi in (25., 45.):
+            prm, output = t.write_prm(base, tmp, "phi-%g" % phi,
+                                      "subsection Cohesive law\n  subsection Lennard-Jones\n"
+                                      "    set Friction angle = %g\n  end\nend\n" % phi)
+            result = t.run(ljcz, prm)
+            checks.check(result.returncode == 0, "phi %g: exit code %d %s" % (phi, result.returncode, result.stderr.strip()))
+            with open(os.path.join(output, "series.csv")) as handle:
+                rows = list(csv.reader(handle))[1:]
+            slope_phi, cohesion_phi = least_squares([(float(a), float(b)) for a, b in rows])
+            fits[phi] = (math.degrees(math.atan(slope_phi)), cohesion_phi)
+        prm, output = t.write_prm(base, tmp, "independent",
+                                  "subsection Cohesive law\n  subsection Lennard-Jones\n"
+                                  "    set Shear strength in tension = independent\n  end\nend\n")
+        t.run(ljcz, prm)
+        with open(os.path.join(output, "series.csv")) as handle:
+            rows = list(csv.reader(handle))[1:]
+        slope_independent, cohesion_independent = least_squares([(float(a), float(b)) for a, b in rows])
+    for phi, (fitted_angle, fitted_cohesion) in sorted(fits.items()):
+        checks.check(abs(fitted_angle - phi) <= 0.05 * phi,
+                     "phi %g: fitted angle %.3f deg, inputs' %.3f (5 %%)" % (phi, fitted_angle, phi))
+        checks.check(abs(fitted_cohesion - tau_max) <= 0.05 * tau_max,
+                     "phi %g: fitted cohesion %.4g Pa, inputs' tau_max %.4g Pa (5 %%)"
+                     % (phi, fitted_cohesion, tau_max))
+    independent_angle = math.degrees(math.atan(slope_independent))
+    checks.check(abs(independent_angle - prm_angle) > 0.05 * prm_angle
+                 or abs(cohesion_independent - tau_max) > 0.05 * tau_max,
+                 "independent shear strength: fit %.3f deg, %.4g Pa, outside 5 %% of the inputs"
+                 % (independent_angle, cohesion_independent))
     return checks.report()
 
 

@@ -108,7 +108,7 @@ check_jacobian(const double friction_angle, const bool compression, const double
 
   system.evaluate(x, loads, true);
   check_state(
-      *model, *law, compression, friction_angle > 0. ? (slide > 0. ? "slides" : "sticks") : "");
+      *model, law->law(), compression, friction_angle > 0. ? (slide > 0. ? "slides" : "sticks") : "");
   const auto &tangent = system.tangent_matrix();
   const auto &bulk    = model->bulk_matrix();
 

@@ -24,13 +24,14 @@ Bilinear<dim>::declare_parameters(dealii::ParameterHandler &prm)
       Double(0.),
       "Slope k0 of the rising branch, normal and shear [Pa/m]; range > 0, and large "
       "enough that the strength is reached before the cut-off: k0 > strength^2 / (2 G).");
+  Bilinear<dim>::declare_shear_in_tension(prm);
 }
 
 template <int dim>
 void
 Bilinear<dim>::parse_parameters(dealii::ParameterHandler &prm,
                                 const std::string        &path,
-                                const ContactParameters &)
+                                const ContactParameters &contact)
 {
   BilinearCurve &normal = this->envelope.normal, &tangential = this->envelope.tangential;
   normal.strength     = prm.get_double("Tensile strength");
@@ -61,6 +62,7 @@ Bilinear<dim>::parse_parameters(dealii::ParameterHandler &prm,
   e.cutoff_slip       = tangential.delta_c;
   e.secant_opening    = e.peak_opening;
   e.secant_slip       = e.peak_slip;
+  this->set_shear_in_tension(Bilinear<dim>::parse_shear_in_tension(prm), contact.friction_angle);
 
   this->inputs.tensile_strength        = normal.strength;
   this->inputs.mode_I_fracture_energy  = G_I;

@@ -186,6 +186,7 @@ LennardJones<dim>::declare_parameters(dealii::ParameterHandler &prm)
                     "How K, l and K_s follow from sigma_t, G_I, G_II: 'exact' (peak = sigma_t, "
                     "areas = G_I and G_II) or 'paper' (the paper's literal chain of Eqs. 17-45, "
                     "peak 1.0132 sigma_t, normal area 0.99969 G_I).");
+  LennardJones<dim>::declare_shear_in_tension(prm);
 }
 
 template <int dim>
@@ -232,7 +233,8 @@ LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm,
   check_entry(
       mode_II_energy > 0., path + "/Mode II fracture energy", mode_II_energy, "> 0 (J/m^2)");
 
-  initialize(tensile_strength, mode_I_energy, mode_II_energy, chosen, contact);
+  initialize(
+      tensile_strength, mode_I_energy, mode_II_energy, chosen, LennardJones<dim>::parse_shear_in_tension(prm), contact);
   if (tau_max > 0.)
     this->inputs.shear_strength = tau_max;
 }
@@ -245,8 +247,26 @@ LennardJones<dim>::initialize(const double             tensile_strength,
                               const Calibration        calibration,
                               const ContactParameters &contact)
 {
+  initialize(tensile_strength,
+             mode_I_energy,
+             mode_II_energy,
+             calibration,
+             ShearInTension::independent,
+             contact);
+}
+
+template <int dim>
+void
+LennardJones<dim>::initialize(const double             tensile_strength,
+                              const double             mode_I_energy,
+                              const double             mode_II_energy,
+                              const Calibration        calibration,
+                              const ShearInTension     shear_in_tension,
+                              const ContactParameters &contact)
+{
   this->envelope = LennardJonesEnvelope::calibrate(
       tensile_strength, mode_I_energy, mode_II_energy, contact.compression_factor, calibration);
+  this->set_shear_in_tension(shear_in_tension, contact.friction_angle);
   const LennardJonesEnvelope &e        = this->envelope;
   this->inputs.tensile_strength        = tensile_strength;
   this->inputs.mode_I_fracture_energy  = mode_I_energy;

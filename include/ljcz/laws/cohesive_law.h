@@ -29,7 +29,7 @@ namespace ljcz::CohesiveLaws
 using dealii::Tensor;
 
 /// How many internal variables a law may keep at each point.
-inline constexpr unsigned int n_internal_variables = 2;
+inline constexpr unsigned int n_internal_variables = 3;
 
 /// A law's own state at one point, interpreted by the law alone; all zero at a virgin point.
 using InternalVariables = std::array<double, n_internal_variables>;

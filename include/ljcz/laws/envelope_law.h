@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ljcz::CohesiveLaws
 {
@@ -18,6 +19,15 @@ namespace ljcz::CohesiveLaws
  */
 inline constexpr double break_margin = 1e-9;
 
+/// How the intact shear strength of an envelope law answers a tensile normal traction.
+enum class ShearInTension
+{
+  /// The shear curve ignores the opening (the paper's law).
+  independent,
+  /// The shear curve is scaled by g = 1 - mu T_n(kappa_n) / tau_peak (cohesive-laws.md).
+  mohr_coulomb
+};
+
 /// The internal variables of the envelope laws, as indices into InternalVariables.
 namespace EnvelopeState
 {
@@ -26,7 +36,9 @@ enum Index : unsigned int
   /// kappa_n: the largest opening reached.
   largest_opening,
   /// kappa_s: the largest slip magnitude reached.
-  largest_slip
+  largest_slip,
+  /// With the Mohr-Coulomb option: the energy dissipated by the scaled shear curve so far.
+  shear_dissipated
 };
 } // namespace EnvelopeState
 
@@ -48,6 +60,13 @@ enum Index : unsigned int
  * finite step at the peak, where the two unloading rules meet). At breakage the stored
  * cohesive energy is released as well, with the jump clamped to the pure-mode cut-offs, so
  * that pure Mode I dissipates exactly the area under T_n to the cut-off.
+ *
+ * With `Shear strength in tension = mohr-coulomb` the shear potential is scaled by
+ * g(kappa_n) = max(0, 1 - mu T_n(min(kappa_n, peak_opening)) / tau_peak), so that a point
+ * loaded in tension T_n up to its peak has the shear strength tau_peak - mu T_n, and keeps the
+ * lowest strength its opening history gave it; the energy released when g drops at a given
+ * slip, and the scaled shear dissipation, are summed in the internal variable
+ * shear_dissipated (cohesive-laws.md, "Shear strength in tension").
  */
 template <int dim, class Envelope> class EnvelopeLaw : public BondLaw<dim>
 {
@@ -58,7 +77,23 @@ public:
                   InternalVariables       &trial,
                   Response<dim>           &response) const;
 
+  /// Declare `Shear strength in tension` (inside the law's subsection).
+  static void
+  declare_shear_in_tension(dealii::ParameterHandler &prm);
+
+  /// Read `Shear strength in tension` (inside the law's subsection).
+  static ShearInTension
+  parse_shear_in_tension(dealii::ParameterHandler &prm);
+
+  /// The strength factor g and its derivative at the largest opening kappa.
+  std::pair<double, double>
+  shear_strength_factor(double kappa) const;
+
 protected:
+  /// Couple the shear strength to tension; after the envelope is set.
+  void
+  set_shear_in_tension(ShearInTension mode, double friction_angle);
+
   Envelope envelope;
 
 private:
@@ -75,7 +110,65 @@ private:
   normal_dissipation(double kappa) const;
   double
   shear_dissipation(double kappa) const;
+
+  /// The Mohr-Coulomb option with a friction angle > 0 (otherwise g = 1, bit for bit the
+  /// independent law).
+  bool coupled = false;
+  /// mu / tau_peak, 1/Pa.
+  double mu_over_tau = 0.;
 };
+
+template <int dim, class Envelope>
+void
+EnvelopeLaw<dim, Envelope>::declare_shear_in_tension(dealii::ParameterHandler &prm)
+{
+  prm.declare_entry(
+      "Shear strength in tension",
+      "mohr-coulomb",
+      dealii::Patterns::Selection("independent|mohr-coulomb"),
+      "How the intact shear strength answers tension: 'mohr-coulomb' (the Mohr-Coulomb line "
+      "continued into tension up to the tensile strength, as rock joints are described: peak "
+      "shear traction tau_max - tan(Friction angle) T_n for 0 < T_n <= sigma_t, unchanged in "
+      "compression) or 'independent' (the paper's law: the shear curve ignores the opening). "
+      "With Friction angle = 0 the two are the same law.");
+}
+
+template <int dim, class Envelope>
+ShearInTension
+EnvelopeLaw<dim, Envelope>::parse_shear_in_tension(dealii::ParameterHandler &prm)
+{
+  return prm.get("Shear strength in tension") == "mohr-coulomb" ? ShearInTension::mohr_coulomb :
+                                                                  ShearInTension::independent;
+}
+
+template <int dim, class Envelope>
+void
+EnvelopeLaw<dim, Envelope>::set_shear_in_tension(const ShearInTension mode,
+                                                 const double         friction_angle)
+{
+  const double mu = std::tan(friction_angle * M_PI / 180.);
+  coupled         = mode == ShearInTension::mohr_coulomb && mu > 0.;
+  mu_over_tau     = coupled ? mu / envelope.shear(envelope.peak_slip).traction : 0.;
+}
+
+template <int dim, class Envelope>
+inline std::pair<double, double>
+EnvelopeLaw<dim, Envelope>::shear_strength_factor(const double kappa) const
+{
+  if (!coupled)
+    return {1., 0.};
+  // A virgin opening: g = 1 exactly, and the slope of the side the opening goes to.
+  if (kappa <= 0.)
+    return {1., -mu_over_tau * envelope.tension(0.).stiffness};
+  // The normal traction of the virgin curve, held at its peak beyond it: the strength never
+  // recovers while the opening softens.
+  const bool   rising = kappa < envelope.peak_opening;
+  const Branch normal = envelope.tension(rising ? kappa : envelope.peak_opening);
+  const double g      = 1. - mu_over_tau * normal.traction;
+  if (g <= 0.)
+    return {0., 0.};
+  return {g, rising ? -mu_over_tau * normal.stiffness : 0.};
+}
 
 template <int dim, class Envelope>
 inline Branch
@@ -149,10 +242,22 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       const double dn_break = std::clamp(dn, 0., envelope.cutoff_opening);
       const double s_break  = std::min(s, envelope.cutoff_slip);
       double       unused   = 0.;
-      const double stored =
-          opening_branch(dn_break, kappa_n).energy + slip_branch(s_break, kappa_s, unused).energy;
       trial[largest_opening] = std::max(kappa_n, dn_break);
       trial[largest_slip]    = std::max(kappa_s, s_break);
+      if (coupled)
+        {
+          const double shear_stored = slip_branch(s_break, kappa_s, unused).energy;
+          const double g_old        = shear_strength_factor(kappa_n).first;
+          const double g            = shear_strength_factor(trial[largest_opening]).first;
+          trial[shear_dissipated] =
+              old[shear_dissipated] + (g_old - g) * shear_stored +
+              g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
+          return {normal_dissipation(trial[largest_opening]) + trial[shear_dissipated] +
+                      opening_branch(dn_break, kappa_n).energy + g * shear_stored,
+                  true};
+        }
+      const double stored =
+          opening_branch(dn_break, kappa_n).energy + slip_branch(s_break, kappa_s, unused).energy;
       return {normal_dissipation(trial[largest_opening]) + shear_dissipation(trial[largest_slip]) +
                   stored,
               true};
@@ -168,9 +273,26 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       response.opening_softens = dn > envelope.peak_opening && dn >= kappa_n;
     }
 
-  double       secant  = 0.;
-  const Branch sliding = slip_branch(s, kappa_s, secant);
-  trial[largest_slip]  = std::max(kappa_s, s);
+  double secant  = 0.;
+  Branch sliding = slip_branch(s, kappa_s, secant);
+  trial[largest_slip] = std::max(kappa_s, s);
+  if (coupled)
+    {
+      const double g_old = shear_strength_factor(kappa_n).first;
+      const auto [g, dg] = shear_strength_factor(trial[largest_opening]);
+      trial[shear_dissipated] =
+          old[shear_dissipated] + (g_old - g) * sliding.energy +
+          g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
+      // While the opening pushes kappa_n, T_s = g(dn) secant slip also varies with dn (at
+      // dn = kappa_n the slope of the loading side, as for the normal curve).
+      if (dn >= 0. && dn >= kappa_n)
+        for (unsigned int i = 1; i < dim; ++i)
+          response.tangent[i][0] = dg * secant * slip[i];
+      secant *= g;
+      sliding.traction *= g;
+      sliding.stiffness *= g;
+      sliding.energy *= g;
+    }
   response.stored_energy += sliding.energy;
   // T_s = secant * slip; along the slip direction the stiffness is the branch's own.
   for (unsigned int i = 1; i < dim; ++i)
@@ -189,6 +311,8 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       (trial[largest_slip] - envelope.peak_slip) / (envelope.cutoff_slip - envelope.peak_slip);
   response.damage = std::clamp(std::max(progress_n, progress_s), 0., 1.);
 
+  if (coupled)
+    return {normal_dissipation(trial[largest_opening]) + trial[shear_dissipated], false};
   return {normal_dissipation(trial[largest_opening]) + shear_dissipation(trial[largest_slip]),
           false};
 }

@@ -144,12 +144,22 @@ public:
                    const std::string        &path,
                    const ContactParameters  &contact);
 
-  /// Set up directly (tests, benchmarks); the prm route checks the inputs first.
+  /// Set up directly (tests, benchmarks), with the shear strength independent of tension;
+  /// the prm route checks the inputs first.
   void
   initialize(double                   tensile_strength,
              double                   mode_I_energy,
              double                   mode_II_energy,
              Calibration              calibration,
+             const ContactParameters &contact);
+
+  /// The same with the choice of `Shear strength in tension`.
+  void
+  initialize(double                   tensile_strength,
+             double                   mode_I_energy,
+             double                   mode_II_energy,
+             Calibration              calibration,
+             ShearInTension           shear_in_tension,
              const ContactParameters &contact);
 
   const LennardJonesEnvelope &
