@@ -83,8 +83,7 @@ create(const Setup &setup, const std::string &option, const double friction_angl
   prm.parse_input_from_string("subsection Cohesive law\n  set Model = " + setup.model +
                               "\n  subsection " + setup.subsection + "\n" + setup.entries +
                               "    set Friction angle = " + std::to_string(friction_angle) +
-                              "\n    set Shear strength in tension = " + option +
-                              "\n  end\nend\n");
+                              "\n    set Shear strength in tension = " + option + "\n  end\nend\n");
   return create_cohesive_law<dim>(prm);
 }
 
@@ -148,33 +147,31 @@ append_line(std::vector<Tensor<1, dim>> &path,
 void
 check_identities(const Setup &setup)
 {
-  const auto independent = create(setup, "independent", 39.);
-  const auto coupled     = create(setup, "mohr-coulomb", 39.);
-  const auto &F          = independent->figures();
+  const auto  independent = create(setup, "independent", 39.);
+  const auto  coupled     = create(setup, "mohr-coulomb", 39.);
+  const auto &F           = independent->figures();
 
   const auto compare = [&](const std::string                 &name,
                            const std::vector<Tensor<1, dim>> &path,
                            const bool                         slip_rows) {
     const Walk   a = walk(*independent, path), b = walk(*coupled, path);
     const double t_scale = std::max(setup.sigma_t, setup.tau_max),
-                 k_scale = F.initial_normal_stiffness,
-                 e_scale = std::max(setup.G_I, setup.G_II);
+                 k_scale = F.initial_normal_stiffness, e_scale = std::max(setup.G_I, setup.G_II);
     double worst         = 0.;
     bool   same_breakage = true;
     for (unsigned int k = 0; k < path.size(); ++k)
       {
         const Response<dim> &ra = a.responses[k], &rb = b.responses[k];
-        worst = std::max({worst,
-                          (ra.traction - rb.traction).norm() / t_scale,
-                          (ra.tangent[0] - rb.tangent[0]).norm() / k_scale,
-                          slip_rows ? std::abs(ra.tangent[1][1] - rb.tangent[1][1]) / k_scale : 0.,
-                          slip_rows && path[k][0] < 0. ?
-                              std::abs(ra.tangent[1][0] - rb.tangent[1][0]) / k_scale :
-                              0.,
-                          std::abs(ra.stored_energy - rb.stored_energy) / e_scale,
-                          std::abs(a.states[k].dissipation_cohesive -
-                                   b.states[k].dissipation_cohesive) /
-                              e_scale});
+        worst = std::max(
+            {worst,
+             (ra.traction - rb.traction).norm() / t_scale,
+             (ra.tangent[0] - rb.tangent[0]).norm() / k_scale,
+             slip_rows ? std::abs(ra.tangent[1][1] - rb.tangent[1][1]) / k_scale : 0.,
+             slip_rows && path[k][0] < 0. ? std::abs(ra.tangent[1][0] - rb.tangent[1][0]) / k_scale
+                                          : 0.,
+             std::abs(ra.stored_energy - rb.stored_energy) / e_scale,
+             std::abs(a.states[k].dissipation_cohesive - b.states[k].dissipation_cohesive) /
+                 e_scale});
         same_breakage = same_breakage && a.states[k].broken == b.states[k].broken;
       }
     std::printf("  %s, %s: largest difference %.3e\n", setup.model.c_str(), name.c_str(), worst);
@@ -200,8 +197,8 @@ check_identities(const Setup &setup)
       append_line(mode_II, jump(dn, 0.), jump(dn, 0.5 * F.cutoff_slip), 300);
       append_line(mode_II, jump(dn, 0.5 * F.cutoff_slip), jump(dn, 0.2 * F.cutoff_slip), 50);
       append_line(mode_II, jump(dn, 0.2 * F.cutoff_slip), jump(dn, 1.5 * F.cutoff_slip), 600);
-      const Walk w = compare(dn == 0. ? "pure Mode II at zero opening, with unloading" :
-                                        "Mode II in compression, with unloading",
+      const Walk w = compare(dn == 0. ? "pure Mode II at zero opening, with unloading"
+                                      : "Mode II in compression, with unloading",
                              mode_II,
                              true);
       if (dn == 0.)
@@ -226,14 +223,14 @@ check_peaks(const Setup &setup)
           const double T_n = fraction * setup.sigma_t;
           // The opening on the rising branch where the virgin normal traction is T_n.
           const double dn =
-              fraction == 1. ?
-                  F.peak_opening :
-                  test::bisect(
-                      [&](const double d) {
-                        return test::evaluate_fresh<dim>(*law, jump(d, 0.)).traction[0] - T_n;
-                      },
-                      0.,
-                      F.peak_opening);
+              fraction == 1.
+                  ? F.peak_opening
+                  : test::bisect(
+                        [&](const double d) {
+                          return test::evaluate_fresh<dim>(*law, jump(d, 0.)).traction[0] - T_n;
+                        },
+                        0.,
+                        F.peak_opening);
           const PointState<dim> opened = walk(*law, {jump(dn, 0.)}).states.back();
           const auto            shear  = [&](const double s) {
             return walk(*law, {jump(dn, s)}, opened).responses.back().traction[1];
@@ -249,9 +246,8 @@ check_peaks(const Setup &setup)
           // The bisected T_n is exact to round-off; golden section resolves the peak to ~eps.
           CHECK_REL(peak, line, 1e-9);
           // The normal traction is the bond's own: slip does not change it.
-          CHECK_REL(walk(*law, {jump(dn, F.peak_slip)}, opened).responses.back().traction[0],
-                    T_n,
-                    1e-9);
+          CHECK_REL(
+              walk(*law, {jump(dn, F.peak_slip)}, opened).responses.back().traction[0], T_n, 1e-9);
         }
     }
 }
@@ -279,7 +275,7 @@ check_energy(const Setup &setup, const std::string &option)
     append_line(loop, jump(0.2 * a, b), jump(a, b), 4000);
     append_line(loop, jump(a, b), jump(a, 0.), 4000);
     append_line(loop, jump(a, 0.), jump(0., 0.), 4000);
-    const Walk w = walk(*law, loop);
+    const Walk w        = walk(*law, loop);
     double     taken_in = 0.;
     for (unsigned int k = 1; k < loop.size(); ++k)
       taken_in += std::abs(0.5 * (w.responses[k - 1].traction + w.responses[k].traction) *
@@ -299,7 +295,7 @@ check_energy(const Setup &setup, const std::string &option)
     {
       const double c = std::cos(angle * M_PI / 180.), s = std::sin(angle * M_PI / 180.);
       // Far enough along the line to break in any mix (the cut-off ellipse).
-      const Tensor<1, dim> end = 1.2 * jump(c * F.cutoff_opening, s * F.cutoff_slip);
+      const Tensor<1, dim> end      = 1.2 * jump(c * F.cutoff_opening, s * F.cutoff_slip);
       double               error[2] = {0., 0.}, dissipation = 0., work = 0.;
       for (const unsigned int n : {2000u, 4000u})
         {
@@ -330,8 +326,7 @@ check_energy(const Setup &setup, const std::string &option)
   const double D_I = sweep.dissipation.front(), D_II = sweep.dissipation.back();
   if (option == "mohr-coulomb")
     for (const double d : sweep.dissipation)
-      CHECK_MSG(std::min(D_I, D_II) * (1. - 1e-9) <= d &&
-                    d <= std::max(D_I, D_II) * (1. + 1e-9),
+      CHECK_MSG(std::min(D_I, D_II) * (1. - 1e-9) <= d && d <= std::max(D_I, D_II) * (1. + 1e-9),
                 setup.model + ": mixed-mode dissipation between the pure modes");
   return sweep;
 }

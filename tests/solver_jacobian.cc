@@ -107,8 +107,10 @@ check_jacobian(const double friction_angle, const bool compression, const double
   const std::vector<double> loads = {compression ? 2. * curves.dn_cap : lift};
 
   system.evaluate(x, loads, true);
-  check_state(
-      *model, law->law(), compression, friction_angle > 0. ? (slide > 0. ? "slides" : "sticks") : "");
+  check_state(*model,
+              law->law(),
+              compression,
+              friction_angle > 0. ? (slide > 0. ? "slides" : "sticks") : "");
   const auto &tangent = system.tangent_matrix();
   const auto &bulk    = model->bulk_matrix();
 

@@ -31,7 +31,7 @@ template <int dim>
 void
 Bilinear<dim>::parse_parameters(dealii::ParameterHandler &prm,
                                 const std::string        &path,
-                                const ContactParameters &contact)
+                                const ContactParameters  &contact)
 {
   BilinearCurve &normal = this->envelope.normal, &tangential = this->envelope.tangential;
   normal.strength     = prm.get_double("Tensile strength");

@@ -233,8 +233,12 @@ LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm,
   check_entry(
       mode_II_energy > 0., path + "/Mode II fracture energy", mode_II_energy, "> 0 (J/m^2)");
 
-  initialize(
-      tensile_strength, mode_I_energy, mode_II_energy, chosen, LennardJones<dim>::parse_shear_in_tension(prm), contact);
+  initialize(tensile_strength,
+             mode_I_energy,
+             mode_II_energy,
+             chosen,
+             LennardJones<dim>::parse_shear_in_tension(prm),
+             contact);
   if (tau_max > 0.)
     this->inputs.shear_strength = tau_max;
 }

@@ -39,11 +39,11 @@ ModeITension::run_in()
   const ModelDescription<dim> description = block.build(simulation.model().triangulation());
 
   const auto figures = [this](const RunResults<dim> &results, JsonObject &json) {
-    const CohesiveInterface<dim> &interface   = results.model.interface();
-    const MPI_Comm                comm        = results.model.communicator();
-    const double                  area        = interface.totals(comm).area * results.thickness;
-    const double                  peak_stress = results.peak_force / area;
-    const CohesiveLaws::NominalInputs &inputs = results.model.cohesive_law().nominal_inputs();
+    const CohesiveInterface<dim>      &interface = results.model.interface();
+    const MPI_Comm                     comm      = results.model.communicator();
+    const double                       area      = interface.totals(comm).area * results.thickness;
+    const double                       peak_stress = results.peak_force / area;
+    const CohesiveLaws::NominalInputs &inputs      = results.model.cohesive_law().nominal_inputs();
     json.add_figure(
         "peak_traction", peak_stress, "Pa", inputs.tensile_strength, "tensile strength (theory)");
     json.add_figure(

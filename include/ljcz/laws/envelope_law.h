@@ -137,8 +137,8 @@ template <int dim, class Envelope>
 ShearInTension
 EnvelopeLaw<dim, Envelope>::parse_shear_in_tension(dealii::ParameterHandler &prm)
 {
-  return prm.get("Shear strength in tension") == "mohr-coulomb" ? ShearInTension::mohr_coulomb :
-                                                                  ShearInTension::independent;
+  return prm.get("Shear strength in tension") == "mohr-coulomb" ? ShearInTension::mohr_coulomb
+                                                                : ShearInTension::independent;
 }
 
 template <int dim, class Envelope>
@@ -239,9 +239,9 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
   if (envelope.breaks(std::max(dn, 0.), s))
     {
       // Release the stored cohesive energy of the break point.
-      const double dn_break = std::clamp(dn, 0., envelope.cutoff_opening);
-      const double s_break  = std::min(s, envelope.cutoff_slip);
-      double       unused   = 0.;
+      const double dn_break  = std::clamp(dn, 0., envelope.cutoff_opening);
+      const double s_break   = std::min(s, envelope.cutoff_slip);
+      double       unused    = 0.;
       trial[largest_opening] = std::max(kappa_n, dn_break);
       trial[largest_slip]    = std::max(kappa_s, s_break);
       if (coupled)
@@ -273,8 +273,8 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       response.opening_softens = dn > envelope.peak_opening && dn >= kappa_n;
     }
 
-  double secant  = 0.;
-  Branch sliding = slip_branch(s, kappa_s, secant);
+  double secant       = 0.;
+  Branch sliding      = slip_branch(s, kappa_s, secant);
   trial[largest_slip] = std::max(kappa_s, s);
   if (coupled)
     {
