@@ -22,8 +22,10 @@ Usage: scene_direct_shear.py <ljcz> <prm/direct_shear.prm>
    here from the prm (tau_max = Shear strength, phi = Friction angle): within 5 % in angle and
    in cohesion, for the prm's 39 degrees and, with everything else the same, for 45 degrees.
    At 25 degrees the fit is printed, not asserted: it gives 22.0 degrees and 2.72 MPa
-   (-12 % and -8 %), an open item of the issue (the cohesion mobilised at the peak falls
-   with the normal stress there; not yet analysed). With `Shear strength in tension = mohr-coulomb` (the default) the interface's
+   (-12 % and -8 %), an open item of the issue: every peak lies 7.8 to 9.1 % below the
+   inputs' line, also where no point is in tension (from 0.8 MPa on), so it is the cohesion
+   mobilised at the peak (progressive failure, a larger share of the strength at 25
+   degrees), not the tension side. With `Shear strength in tension = mohr-coulomb` (the default) the interface's
    strength follows that line where the half-edge loads put it in tension as well as where
    they compress it, so the average of the point-wise envelope is the line itself; with
    `independent` the tension side keeps tau_max, and the fit at 39 degrees lies outside
