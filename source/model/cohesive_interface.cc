@@ -118,7 +118,7 @@ CohesiveInterface<dim>::initialize(
       face_cells.push_back({{face.cell->active_cell_index(), face.neighbor->active_cell_index()}});
     }
 
-  committed.assign(weights.size(), History());
+  committed.assign(weights.size(), PointState());
   trial = committed;
   stored.assign(weights.size(), 0.);
   damage.assign(weights.size(), 0.);
@@ -199,10 +199,7 @@ CohesiveInterface<dim>::advances(MPI_Comm communicator) const
 {
   bool advanced = false;
   for (unsigned int p = 0; p < weights.size() && !advanced; ++p)
-    advanced = trial[p].broken != committed[p].broken ||
-               trial[p].max_opening > committed[p].max_opening ||
-               trial[p].max_slip > committed[p].max_slip ||
-               trial[p].dissipation_friction > committed[p].dissipation_friction;
+    advanced = law->advances(committed[p], trial[p]);
   return dealii::Utilities::MPI::logical_or(advanced, communicator);
 }
 
@@ -210,7 +207,7 @@ template <int dim>
 typename CohesiveInterface<dim>::PeakCrossing
 CohesiveInterface<dim>::peak_crossing(const double aim, MPI_Comm communicator) const
 {
-  const double peak_opening = law->peak_opening(), peak_slip = law->peak_slip();
+  const double peak_opening = law->figures().peak_opening, peak_slip = law->figures().peak_slip;
   const auto   progress = [&](const dealii::Tensor<1, dim> &jump) {
     double slip = 0.;
     for (unsigned int d = 1; d < dim; ++d)
