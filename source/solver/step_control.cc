@@ -119,8 +119,8 @@ StepControl::after_success(const RecordedStep &step, const double work_scale)
       out << "    switching to " << PathFollowingParameters::name(choice) << " control"
           << std::endl;
     }
-  else if (choice == Control::dissipation && !holding && current != StepMode::dissipation &&
-           dissipated && step.release > 0.)
+  else if (may_dissipate && !holding && current != StepMode::dissipation && dissipated &&
+           step.release > 0.)
     {
       set_mode(StepMode::dissipation);
       increment_energy = first_release(step.release, work_scale);
