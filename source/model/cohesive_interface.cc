@@ -199,7 +199,7 @@ CohesiveInterface<dim>::advances(MPI_Comm communicator) const
 {
   bool advanced = false;
   for (unsigned int p = 0; p < weights.size() && !advanced; ++p)
-    advanced = law->advances(committed[p], trial[p]);
+    advanced = face_law[p / n_q]->advances(committed[p], trial[p]);
   return dealii::Utilities::MPI::logical_or(advanced, communicator);
 }
 
@@ -207,20 +207,21 @@ template <int dim>
 typename CohesiveInterface<dim>::PeakCrossing
 CohesiveInterface<dim>::peak_crossing(const double aim, MPI_Comm communicator) const
 {
-  const double peak_opening = law->figures().peak_opening, peak_slip = law->figures().peak_slip;
-  const auto   progress = [&](const dealii::Tensor<1, dim> &jump) {
+  const auto progress = [](const CohesiveLaws::LawFigures &law,
+                           const dealii::Tensor<1, dim>   &jump) {
     double slip = 0.;
     for (unsigned int d = 1; d < dim; ++d)
       slip += jump[d] * jump[d];
-    const double normal = std::max(jump[0], 0.) / peak_opening;
-    return std::sqrt(normal * normal + slip / (peak_slip * peak_slip));
+    const double normal = std::max(jump[0], 0.) / law.peak_opening;
+    return std::sqrt(normal * normal + slip / (law.peak_slip * law.peak_slip));
   };
   PeakCrossing crossing;
   for (unsigned int p = 0; p < weights.size(); ++p)
     {
       if (committed[p].broken)
         continue;
-      const double before = progress(committed_jumps[p]), after = progress(jumps[p]);
+      const CohesiveLaws::LawFigures &law = face_law[p / n_q]->figures();
+      const double before = progress(law, committed_jumps[p]), after = progress(law, jumps[p]);
       if (before < 1. && after > 1.)
         {
           crossing.overshoot = std::max(crossing.overshoot, after - 1.);

@@ -33,7 +33,7 @@ process_zone_size(const CohesiveInterface<dim> &interface, MPI_Comm communicator
 {
   double size = 0.;
   for (unsigned int p = 0; p < interface.n_points(); ++p)
-    if (interface.point_damage()[p] > 0. && !interface.trial_histories()[p].broken)
+    if (interface.point_damage()[p] > 0. && !interface.trial_states()[p].broken)
       size += interface.point_weights()[p];
   return dealii::Utilities::MPI::sum(size, communicator);
 }

@@ -3,6 +3,9 @@
 
 #include <ljcz/laws/cohesive_law.h>
 
+#include <algorithm>
+#include <limits>
+
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -194,11 +197,14 @@ public:
   ControlPoint
   largest_jump(bool slip, MPI_Comm communicator) const;
 
-  /// The law's opening (`slip` false) or slip at its peak traction.
+  /// The smallest opening (`slip` false) or slip at the peak traction of the laws.
   double
   peak_jump(const bool slip) const
   {
-    return slip ? law->figures().peak_slip : law->figures().peak_opening;
+    double smallest = std::numeric_limits<double>::max();
+    for (const auto &law : laws)
+      smallest = std::min(smallest, slip ? law->figures().peak_slip : law->figures().peak_opening);
+    return smallest;
   }
 
   /// Per-point data of the last evaluated state, for output.
