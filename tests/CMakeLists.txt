@@ -60,3 +60,13 @@ add_test(NAME material_sweep
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/material_sweep.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)
 set_tests_properties(material_sweep PROPERTIES LABELS "scene;friction")
+
+# What a run leaves to look at: the ParaView series.
+add_test(NAME field_series
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/field_series.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(field_series PROPERTIES LABELS "output")
+add_test(NAME field_compression
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/field_compression.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(field_compression PROPERTIES LABELS "output")

@@ -40,10 +40,12 @@ $EndElements
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
 
 
-def make_mode_I_prm(output, geometry, measure):
+def make_mode_I_prm(output, geometry, measure, extra):
     """A Mode-I tension prm: `geometry` entries go into subsection Geometry, `measure` entries
-    into Path following/Two-point measure (with Control = two-point when there are any)."""
-    lines = ["set Scene = mode I tension", "set Output directory = " + output, "subsection Geometry"]
+    into Path following/Two-point measure (with Control = two-point when there are any),
+    `extra` lines at the top level."""
+    lines = ["set Scene = mode I tension", "set Output directory = " + output, extra,
+             "subsection Geometry"]
     for key, value in geometry.items():
         lines.append("  set %s = %s" % (key, value))
     lines.append("end")
@@ -58,9 +60,9 @@ def make_mode_I_prm(output, geometry, measure):
 def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="", scene=True,
              mode_I=None, measure=None):
     """A material-point prm: `lj` entries go into subsection Lennard-Jones. With `mode_I`
-    (Geometry entries) and `measure`, a Mode-I tension prm instead."""
+    (Geometry entries), `measure` and `extra`, a Mode-I tension prm instead."""
     if mode_I is not None:
-        return make_mode_I_prm(output, mode_I, measure)
+        return make_mode_I_prm(output, mode_I, measure, extra)
     lines = []
     if scene:
         lines.append("set Scene = material point")
@@ -136,6 +138,13 @@ def main():
         ("measure point with 3 coordinates in 2D",
          dict(mode_I={}, measure={"First point": "0.05, 0.09, 0.5", "Second point": "0.05, 0.11"}),
          ["First point"], "0.5"),
+        ("Output interval, a word", dict(mode_I={}, extra="set Output interval = often"),
+         ["Output interval"], "often"),
+        ("Output interval, negative", dict(mode_I={}, extra="set Output interval = -5"),
+         ["Output interval"], "-5"),
+        ("Force change above 1",
+         dict(mode_I={}, extra="subsection Field output\n set Force change = 2\nend"),
+         ["Force change"], "2"),
         ("measure point outside the body",
          dict(mode_I={}, measure={"First point": "0.05, 0.09", "Second point": "0.05, 0.37"}),
          ["Second point"], "0.37"),

@@ -74,7 +74,7 @@ run(const std::string &name)
   stepping.maximum_increment = 2e-5;
   dealii::Timer                                     clock;
   QuasiStaticSolver<2, typename System::VectorType> solver(
-      system, newton, stepping, directory, 0, clock);
+      system, newton, stepping, directory, OutputSchedule(0), FieldEncoding(), clock);
   LoadStage tension;
   tension.name   = "tension";
   tension.target = 2e-3;

@@ -5,6 +5,10 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <zlib.h>
+
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 
@@ -72,11 +76,102 @@ numbered(const std::string &name, const unsigned int index)
 {
   return name + "-" + dealii::Utilities::int_to_string(index, 4);
 }
+
+/// A stream on a new file. An existing one is removed, not truncated: ext4 writes a
+/// truncated file through to disk when it is closed (4 ms a file, measured, against
+/// 0.1 ms), and a series rewrites its .pvd records at every frame.
+std::ofstream
+new_file(const std::string &path)
+{
+  std::filesystem::remove(path);
+  return std::ofstream(path);
+}
+
+const char *const compression_names = "best speed|best compression|default|none";
+
+int
+zlib_level(const dealii::DataOutBase::VtkFlags::ZlibCompressionLevel compression)
+{
+  switch (compression)
+    {
+    case dealii::DataOutBase::VtkFlags::best_speed:
+      return Z_BEST_SPEED;
+    case dealii::DataOutBase::VtkFlags::best_compression:
+      return Z_BEST_COMPRESSION;
+    default:
+      return Z_DEFAULT_COMPRESSION;
+    }
+}
+
+/// One VTK XML DataArray of the interface files, as deal.II's write_vtu encodes its own:
+/// ASCII without compression, else base64 of a header (UInt32: one block, its size
+/// twice, its compressed size) followed by base64 of the zlib-compressed values.
+template <typename Number>
+void
+write_data_array(std::ostream                                             &out,
+                 const std::string                                        &attributes,
+                 const std::vector<Number>                                &values,
+                 const dealii::DataOutBase::VtkFlags::ZlibCompressionLevel compression)
+{
+  const bool ascii = compression == dealii::DataOutBase::VtkFlags::no_compression;
+  out << "<DataArray " << attributes << " format=\"" << (ascii ? "ascii" : "binary") << "\">\n";
+  if (ascii)
+    for (const Number value : values)
+      out << +value << '\n';
+  else
+    {
+      const auto                *bytes           = reinterpret_cast<const Bytef *>(values.data());
+      const uLong                size            = values.size() * sizeof(Number);
+      uLongf                     compressed_size = compressBound(size);
+      std::vector<unsigned char> compressed(compressed_size);
+      const int                  result =
+          compress2(compressed.data(), &compressed_size, bytes, size, zlib_level(compression));
+      AssertThrow(result == Z_OK, dealii::ExcMessage("zlib could not compress a field"));
+      compressed.resize(compressed_size);
+      const std::uint32_t header[4]    = {1,
+                                          static_cast<std::uint32_t>(size),
+                                          static_cast<std::uint32_t>(size),
+                                          static_cast<std::uint32_t>(compressed_size)};
+      const auto         *header_bytes = reinterpret_cast<const unsigned char *>(header);
+      const std::vector<unsigned char> header_vector(header_bytes, header_bytes + sizeof(header));
+      out << dealii::Utilities::encode_base64(header_vector)
+          << dealii::Utilities::encode_base64(compressed) << '\n';
+    }
+  out << "</DataArray>\n";
+}
 } // namespace
 
+void
+FieldEncoding::declare_parameters(dealii::ParameterHandler &prm)
+{
+  prm.enter_subsection("Field output");
+  prm.declare_entry("Compression",
+                    "default",
+                    dealii::Patterns::Selection(compression_names),
+                    "zlib level of the VTU files' base64 arrays, which ParaView reads at any "
+                    "level; none: uncompressed, the interface files in ASCII, 3 or more "
+                    "times larger (measured on a 3D series).");
+  prm.leave_subsection();
+}
+
+void
+FieldEncoding::parse_parameters(dealii::ParameterHandler &prm)
+{
+  prm.enter_subsection("Field output");
+  const std::string name = prm.get("Compression");
+  prm.leave_subsection();
+  using Flags = dealii::DataOutBase::VtkFlags;
+  compression = name == "best speed"         ? Flags::best_speed
+                : name == "best compression" ? Flags::best_compression
+                : name == "default"          ? Flags::default_compression
+                                             : Flags::no_compression;
+}
+
 template <int dim>
-FieldOutput<dim>::FieldOutput(const DGModel<dim> &model, const std::string &directory)
-    : dg(model), directory(directory)
+FieldOutput<dim>::FieldOutput(const DGModel<dim>  &model,
+                              const std::string   &directory,
+                              const FieldEncoding &encoding)
+    : dg(model), directory(directory), encoding(encoding)
 {
 }
 
@@ -90,11 +185,13 @@ FieldOutput<dim>::write(const unsigned int                           index,
   write_interface(index);
   if (dealii::Utilities::MPI::this_mpi_process(dg.communicator()) != 0)
     return;
-  solution_records.emplace_back(time, numbered("solution", index) + ".pvtu");
-  interface_records.emplace_back(time, numbered("interface", index) + ".pvtu");
-  std::ofstream solution_pvd(directory + "/solution.pvd");
+  solution_records.resize(std::max<std::size_t>(solution_records.size(), index + 1));
+  interface_records.resize(solution_records.size());
+  solution_records[index]    = {time, numbered("solution", index) + ".pvtu"};
+  interface_records[index]   = {time, numbered("interface", index) + ".pvtu"};
+  std::ofstream solution_pvd = new_file(directory + "/solution.pvd");
   dealii::DataOutBase::write_pvd_record(solution_pvd, solution_records);
-  std::ofstream interface_pvd(directory + "/interface.pvd");
+  std::ofstream interface_pvd = new_file(directory + "/interface.pvd");
   dealii::DataOutBase::write_pvd_record(interface_pvd, interface_records);
 }
 
@@ -124,6 +221,10 @@ FieldOutput<dim>::write_solution(const unsigned int                           in
   data_out.add_data_vector(displacement, stress);
   data_out.add_data_vector(damage, "damage", dealii::DataOut<dim>::type_cell_data);
   data_out.build_patches(dg.mapping(), dg.finite_element().degree);
+  dealii::DataOutBase::VtkFlags flags;
+  flags.compression_level   = encoding.compression;
+  flags.print_date_and_time = false;
+  data_out.set_flags(flags);
   // outputs.md names the records solution-NNNN.pvtu (deal.II's own helper would
   // write solution_NNNN): one piece per rank and the record on rank 0.
   const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(dg.communicator());
@@ -132,14 +233,14 @@ FieldOutput<dim>::write_solution(const unsigned int                           in
   const auto         piece   = [&](const unsigned int r) {
     return name + "." + dealii::Utilities::int_to_string(r, 4) + ".vtu";
   };
-  std::ofstream vtu(directory + "/" + piece(rank));
+  std::ofstream vtu = new_file(directory + "/" + piece(rank));
   data_out.write_vtu(vtu);
   if (rank == 0)
     {
       std::vector<std::string> pieces;
       for (unsigned int r = 0; r < n_ranks; ++r)
         pieces.push_back(piece(r));
-      std::ofstream record(directory + "/" + name + ".pvtu");
+      std::ofstream record = new_file(directory + "/" + name + ".pvtu");
       data_out.write_pvtu_record(record, pieces);
     }
 }
@@ -183,45 +284,47 @@ FieldOutput<dim>::write_interface(const unsigned int index)
           fields[f][face] += values[f] / n_q;
       }
 
-  const std::string piece =
-      numbered("interface", index) + "." + dealii::Utilities::int_to_string(rank, 4) + ".vtu";
-  std::ofstream out(directory + "/" + piece);
-  out << std::setprecision(10);
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n_faces * n_vertices
-      << "\" NumberOfCells=\"" << n_faces << "\">\n<Points>\n"
-      << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  std::vector<double> points;
   // deal.II orders face vertices lexicographically; VTK quads go round.
   const unsigned int order[] = {0, 1, 3, 2};
   for (unsigned int face = 0; face < n_faces; ++face)
     for (unsigned int v = 0; v < n_vertices; ++v)
       {
         const dealii::Point<dim> &x = interface.face_vertices()[face][dim == 2 ? v : order[v]];
-        out << x[0] << ' ' << x[1] << ' ' << (dim == 3 ? x[2] : 0.) << '\n';
+        points.insert(points.end(), {x[0], x[1], dim == 3 ? x[2] : 0.});
       }
-  out << "</DataArray>\n</Points>\n<Cells>\n"
-      << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (unsigned int i = 0; i < n_faces * n_vertices; ++i)
-    out << i << '\n';
-  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (unsigned int face = 1; face <= n_faces; ++face)
-    out << face * n_vertices << '\n';
-  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  std::vector<std::int64_t> connectivity(n_faces * n_vertices), offsets(n_faces);
+  for (unsigned int i = 0; i < connectivity.size(); ++i)
+    connectivity[i] = i;
   for (unsigned int face = 0; face < n_faces; ++face)
-    out << (dim == 2 ? 3 : 9) << '\n';
-  out << "</DataArray>\n</Cells>\n<CellData>\n";
+    offsets[face] = (face + 1) * n_vertices;
+  const std::vector<std::uint8_t> types(n_faces, dim == 2 ? 3 : 9);
+
+  const std::string piece =
+      numbered("interface", index) + "." + dealii::Utilities::int_to_string(rank, 4) + ".vtu";
+  const auto    compression = encoding.compression;
+  std::ofstream out         = new_file(directory + "/" + piece);
+  out << std::setprecision(10);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\""
+      << (compression == dealii::DataOutBase::VtkFlags::no_compression
+              ? ""
+              : " compressor=\"vtkZLibDataCompressor\" byte_order=\"LittleEndian\"")
+      << ">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << n_faces * n_vertices
+      << "\" NumberOfCells=\"" << n_faces << "\">\n<Points>\n";
+  write_data_array(out, "type=\"Float64\" NumberOfComponents=\"3\"", points, compression);
+  out << "</Points>\n<Cells>\n";
+  write_data_array(out, "type=\"Int64\" Name=\"connectivity\"", connectivity, compression);
+  write_data_array(out, "type=\"Int64\" Name=\"offsets\"", offsets, compression);
+  write_data_array(out, "type=\"UInt8\" Name=\"types\"", types, compression);
+  out << "</Cells>\n<CellData>\n";
   for (unsigned int f = 0; f < 6; ++f)
-    {
-      out << "<DataArray type=\"Float64\" Name=\"" << names[f] << "\" format=\"ascii\">\n";
-      for (const double value : fields[f])
-        out << value << '\n';
-      out << "</DataArray>\n";
-    }
+    write_data_array(
+        out, std::string("type=\"Float64\" Name=\"") + names[f] + "\"", fields[f], compression);
   out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 
   if (rank != 0)
     return;
-  std::ofstream record(directory + "/" + numbered("interface", index) + ".pvtu");
+  std::ofstream record = new_file(directory + "/" + numbered("interface", index) + ".pvtu");
   record << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\">\n"
          << "<PUnstructuredGrid GhostLevel=\"0\">\n<PPoints>\n"
          << "<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n<PCellData>\n";

@@ -57,11 +57,12 @@ template <int dim, class VectorType>
 QuasiStaticSolver<dim, VectorType>::QuasiStaticSolver(System                        &system,
                                                       const NewtonParameters        &newton,
                                                       const PathFollowingParameters &stepping,
-                                                      const std::string   &output_directory,
-                                                      const unsigned int   output_interval,
-                                                      const dealii::Timer &run_clock)
+                                                      const std::string    &output_directory,
+                                                      const OutputSchedule &output_schedule,
+                                                      const FieldEncoding  &field_encoding,
+                                                      const dealii::Timer  &run_clock)
     : system(system), dg(system.model()), newton_parameters(newton), stepping(stepping),
-      output_interval(output_interval), thickness(dim == 2 ? dg.description().thickness : 1.),
+      frames(output_schedule), thickness(dim == 2 ? dg.description().thickness : 1.),
       clock(run_clock),
       pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(dg.communicator()) == 0),
       timers(dg.communicator(), pcout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times),
@@ -71,7 +72,7 @@ QuasiStaticSolver<dim, VectorType>::QuasiStaticSolver(System                    
                                                          measure_names(dg),
                                                          dg.communicator(),
                                                          pcout),
-      fields(dg, output_directory)
+      fields(dg, output_directory, field_encoding)
 {
   system.initialize_vector(x);
   system.initialize_vector(x_committed);
@@ -110,6 +111,7 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
                       std::max(dg.cohesive_law().mode_I_fracture_energy(),
                                dg.cohesive_law().mode_II_fracture_energy()) *
                           dg.interface().totals(dg.communicator()).area * thickness);
+  frames.start_stage();
   // The peak, the slope and the force columns are those of this stage's load.
   stage_peak    = PeakRecord();
   last_slope    = 0.;
@@ -508,7 +510,8 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
   last_imbalance               = -1.;
   last_slope                   = (std::abs(figures.force) - std::abs(force_before)) /
                std::max(std::abs(figures.load_factor - load_before), 1e-300);
-  if (std::abs(figures.force) > stage_peak.force)
+  const bool new_peak = std::abs(figures.force) > stage_peak.force;
+  if (new_peak)
     {
       stage_peak.forces.resize(loads.size());
       for (unsigned int j = 0; j < loads.size(); ++j)
@@ -540,8 +543,9 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
         measure_gradients[m], measure_load_weights[m], x, loads));
   history.record(row);
 
-  if (output_interval > 0 && n_steps % output_interval == 0)
-    write_fields();
+  if (const auto frame =
+          frames.frame_after({n_steps, figures.force, figures.crack_ratio, new_peak}))
+    write_frame(*frame);
 }
 
 template <int dim, class VectorType>
@@ -625,9 +629,17 @@ template <int dim, class VectorType>
 void
 QuasiStaticSolver<dim, VectorType>::write_fields()
 {
+  if (const auto frame = frames.final_frame())
+    write_frame(*frame);
+}
+
+template <int dim, class VectorType>
+void
+QuasiStaticSolver<dim, VectorType>::write_frame(const unsigned int frame)
+{
   dealii::TimerOutput::Scope scope(timers, "output");
   system.evaluate(x_committed, ledger.committed_factors(), false);
-  fields.write(n_outputs++, travelled / stepping.loading_velocity, system.displacement());
+  fields.write(frame, travelled / stepping.loading_velocity, system.displacement());
 }
 
 template <int dim, class VectorType>

@@ -20,11 +20,8 @@ SimulationParameters::declare_parameters(dealii::ParameterHandler &prm,
                     "2",
                     dealii::Patterns::Integer(2, 3),
                     "Space dimension: 2 (plane strain, per the thickness) or 3 [-].");
-  prm.declare_entry("Output interval",
-                    "0",
-                    dealii::Patterns::Integer(0),
-                    "Write solution and interface fields every this many steps and at the end; "
-                    "0 = only at the end [-].");
+  OutputSchedule::declare_parameters(prm);
+  FieldEncoding::declare_parameters(prm);
   ElasticMaterial::declare_parameters(prm);
   CohesiveLaws::declare_parameters(prm);
   DiscretizationParameters::declare_parameters(prm);
@@ -37,8 +34,9 @@ void
 SimulationParameters::parse_parameters(dealii::ParameterHandler &prm)
 {
   dimension        = prm.get_integer("Dimension");
-  output_interval  = prm.get_integer("Output interval");
   output_directory = ljcz::output_directory(prm);
+  output_schedule.parse_parameters(prm);
+  field_encoding.parse_parameters(prm);
   material.parse_parameters(prm);
   discretization.parse_parameters(prm);
   newton.parse_parameters(prm);
@@ -143,7 +141,8 @@ Simulation<dim>::drive(System                                                   
                                                              parameters.newton,
                                                              parameters.path_following,
                                                              parameters.output_directory,
-                                                             parameters.output_interval,
+                                                             parameters.output_schedule,
+                                                             parameters.field_encoding,
                                                              clock);
   solver.out() << "Scene '" << scene << "': " << dg->dof_handler().n_dofs() << " dofs, "
                << dg->dof_handler().get_triangulation().n_global_active_cells() << " cells, "

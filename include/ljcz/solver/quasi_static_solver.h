@@ -4,6 +4,7 @@
 #include <ljcz/base/json_writer.h>
 #include <ljcz/output/field_output.h>
 #include <ljcz/output/history_recorder.h>
+#include <ljcz/output/output_schedule.h>
 #include <ljcz/solver/bordered_newton.h>
 #include <ljcz/solver/energy_ledger.h>
 #include <ljcz/solver/equilibrium_system.h>
@@ -28,7 +29,7 @@ namespace ljcz
  * solved by bordered Newton under the constraint StepControl picks, converged steps
  * reviewed (peak resolution, energy consistency) before they are committed and
  * recorded, failed ones retried smaller. History is committed only for converged
- * steps. Writes history.csv row by row and the fields every `output interval` steps;
+ * steps. Writes history.csv row by row and the fields when the OutputSchedule says;
  * summary() gives the common keys of summary.json.
  */
 template <int dim, class VectorType> class QuasiStaticSolver
@@ -40,14 +41,15 @@ public:
                     const NewtonParameters        &newton,
                     const PathFollowingParameters &stepping,
                     const std::string             &output_directory,
-                    unsigned int                   output_interval,
+                    const OutputSchedule          &output_schedule,
+                    const FieldEncoding           &field_encoding,
                     const dealii::Timer           &run_clock);
 
   /// Drive one stage; false when the run had to stop (message() says why).
   bool
   run_stage(const LoadStage &stage);
 
-  /// Write the fields of the current state (also called at the end of a run).
+  /// Write the fields of the final state, unless the last step's frame is it.
   void
   write_fields();
 
@@ -139,6 +141,10 @@ private:
   void
   record_step(const LoadStage &stage, const NewtonResult &result);
 
+  /// Write the fields of the last converged state as frame `frame`.
+  void
+  write_frame(unsigned int frame);
+
   /// Does the trapezoidal work of the step just computed match the change of stored and
   /// dissipated energy (Path following/Energy tolerance of the larger of the two, or of
   /// the step's dissipation if `of_dissipation`)?
@@ -175,7 +181,7 @@ private:
   DGModel<dim>           &dg;
   NewtonParameters        newton_parameters;
   PathFollowingParameters stepping;
-  unsigned int            output_interval;
+  OutputSchedule          frames;
   const double            thickness;
 
   const dealii::Timer        &clock;
@@ -206,7 +212,6 @@ private:
   double       travelled    = 0.;
   unsigned int n_steps      = 0;
   unsigned int n_iterations = 0;
-  unsigned int n_outputs    = 0;
   std::string  stop_message;
 
   HistoryRecorder  history;

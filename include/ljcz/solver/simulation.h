@@ -22,7 +22,8 @@ struct SimulationParameters
 {
   unsigned int             dimension = 2;
   std::string              output_directory;
-  unsigned int             output_interval = 0;
+  OutputSchedule           output_schedule;
+  FieldEncoding            field_encoding;
   ElasticMaterial          material;
   DiscretizationParameters discretization;
   NewtonParameters         newton;
@@ -81,7 +82,7 @@ private:
 
   /// Started when the scene is set up: wall_seconds count from here.
   dealii::Timer                                         clock;
-  SimulationParameters                                 parameters;
+  SimulationParameters                                  parameters;
   std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> cohesive_law;
   std::unique_ptr<DGModel<dim>>                         dg;
 };
