@@ -29,16 +29,32 @@ if(NOT MUMPS_INCLUDE_DIR OR NOT DMUMPS_LIBRARY OR NOT MUMPS_COMMON_LIBRARY)
 endif()
 
 file(GLOB_RECURSE LJCZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
-list(REMOVE_ITEM LJCZ_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+list(REMOVE_ITEM LJCZ_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc
+     ${CMAKE_SOURCE_DIR}/source/scene_list_header.cc)
 add_library(ljcz_core SHARED ${LJCZ_SOURCES})
 target_include_directories(ljcz_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(ljcz_core PRIVATE ${MUMPS_INCLUDE_DIR})
 target_link_libraries(ljcz_core ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY})
 deal_ii_setup_target(ljcz_core)
 
-add_executable(ljcz source/main.cc)
-target_link_libraries(ljcz ljcz_core)
-deal_ii_setup_target(ljcz)
+# The executable does not link deal.II: it answers --help itself, with the scene list
+# written into a header at build time, and loads libljcz_core (found through its run
+# path) for everything else. Loading deal.II's libraries is most of a second.
+add_executable(ljcz_scene_list source/scene_list_header.cc)
+target_link_libraries(ljcz_scene_list ljcz_core)
+deal_ii_setup_target(ljcz_scene_list)
+set(LJCZ_GENERATED ${CMAKE_BINARY_DIR}/generated)
+add_custom_command(OUTPUT ${LJCZ_GENERATED}/ljcz_scene_list.h
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${LJCZ_GENERATED}
+                   COMMAND ljcz_scene_list ${LJCZ_GENERATED}/ljcz_scene_list.h
+                   DEPENDS ljcz_scene_list
+                   COMMENT "Listing the scenes for ljcz --help")
+add_executable(ljcz source/main.cc ${LJCZ_GENERATED}/ljcz_scene_list.h)
+target_include_directories(ljcz PRIVATE ${CMAKE_SOURCE_DIR}/include ${LJCZ_GENERATED})
+target_compile_definitions(ljcz PRIVATE LJCZ_CORE_LIBRARY="$<TARGET_FILE_NAME:ljcz_core>")
+target_link_libraries(ljcz ${CMAKE_DL_LIBS})
+set_target_properties(ljcz PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:ljcz_core>")
+add_dependencies(ljcz ljcz_core)
 
 enable_testing()
 add_subdirectory(tests)

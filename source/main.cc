@@ -5,19 +5,22 @@
  *   ljcz scene.prm                     run the scene the file selects
  *   ljcz --print-parameters [scene]    every entry with its documentation and default
  *   ljcz --help
+ *
+ * This executable answers --help alone and loads libljcz_core, and with it deal.II,
+ * only for the rest: the ~200 shared libraries deal.II depends on take most of a
+ * second to load and relocate, 20 times what --help needs.
  */
 
-#include <ljcz/base/parameter_checks.h>
-#include <ljcz/scenes/scene.h>
+#include <ljcz/command_line.h>
 
-#include <deal.II/base/mpi.h>
+#include <ljcz_scene_list.h>
 
+#include <dlfcn.h>
 #include <iostream>
+#include <string>
 
 namespace
 {
-const char *const default_scene = "mode I tension";
-
 void
 print_usage(std::ostream &out)
 {
@@ -28,53 +31,31 @@ print_usage(std::ostream &out)
          "Runs also under mpirun -np N. Outputs go to 'Output directory' (see doc/outputs).\n"
          "Exit status: 0 = finished, 1 = bad input, 2 = stopped early (summary.json says why).\n"
          "Scenes:\n"
-      << ljcz::Scenes::descriptions();
+      << ljcz_scene_descriptions;
 }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-
-  try
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (first.empty() || first == "--help" || first == "-h")
     {
-      const std::string first = argc > 1 ? argv[1] : "";
-      if (first.empty() || first == "--help" || first == "-h")
-        {
-          if (root)
-            print_usage(first.empty() ? std::cerr : std::cout);
-          return first.empty() ? 1 : 0;
-        }
-
-      dealii::ParameterHandler prm;
-      if (first == "--print-parameters")
-        {
-          ljcz::Scenes::declare_parameters(prm, argc > 2 ? argv[2] : default_scene);
-          if (root)
-            prm.print_parameters(std::cout,
-                                 dealii::ParameterHandler::PRM |
-                                     dealii::ParameterHandler::KeepDeclarationOrder);
-          return 0;
-        }
-
-      ljcz::check_entry(argc == 2, "command line", first + " ...", "one parameter file");
-      const std::string scene = ljcz::Scenes::scene_in_file(first);
-      ljcz::check_entry(!scene.empty(),
-                        "Scene",
-                        "(not set in " + first + ")",
-                        "one of " + ljcz::Scenes::registered_names());
-      ljcz::Scenes::declare_parameters(prm, scene);
-      prm.parse_input(first);
-
-      const auto run = ljcz::Scenes::create_scene(prm);
-      return run->run() ? 0 : 2;
+      print_usage(first.empty() ? std::cerr : std::cout);
+      return first.empty() ? 1 : 0;
     }
-  catch (const std::exception &error)
+
+  // Found through this executable's run path. Lazy binding: RTLD_NOW would resolve every
+  // function of the 200 libraries up front (25 % more start-up, measured). Global: Open
+  // MPI's plug-ins, opened later, look up the symbols of libmpi.
+  void      *core = dlopen(LJCZ_CORE_LIBRARY, RTLD_LAZY | RTLD_GLOBAL);
+  const auto entry =
+      core ? reinterpret_cast<decltype(&ljcz_main)>(dlsym(core, "ljcz_main")) : nullptr;
+  if (entry == nullptr)
     {
-      if (root)
-        std::cerr << "ljcz: error: " << ljcz::one_line_message(error) << std::endl;
+      std::cerr << "ljcz: error: cannot load " << LJCZ_CORE_LIBRARY << ": " << dlerror()
+                << std::endl;
       return 1;
     }
+  return entry(argc, argv);
 }
