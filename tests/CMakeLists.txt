@@ -61,7 +61,8 @@ add_test(NAME material_sweep
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)
 set_tests_properties(material_sweep PROPERTIES LABELS "scene;friction")
 
-# What a run leaves to look at: the ParaView series.
+# What a run leaves to look at: the ParaView series, and the plots of every shipped prm's
+# output (skipped, saying so, where no Python has matplotlib).
 add_test(NAME field_series
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/field_series.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
@@ -70,3 +71,15 @@ add_test(NAME field_compression
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/field_compression.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 set_tests_properties(field_compression PROPERTIES LABELS "output")
+file(GLOB LJCZ_SHIPPED_PRM CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm)
+foreach(prm ${LJCZ_SHIPPED_PRM})
+  get_filename_component(name ${prm} NAME_WE)
+  add_test(NAME plot_${name}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py $<TARGET_FILE:ljcz>
+                   ${CMAKE_SOURCE_DIR}/scripts/plot.py ${prm})
+  set_tests_properties(plot_${name} PROPERTIES LABELS "output;plot" SKIP_RETURN_CODE 77)
+endforeach()
+add_test(NAME plot_without_matplotlib
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py --without-matplotlib
+                 ${CMAKE_SOURCE_DIR}/scripts/plot.py)
+set_tests_properties(plot_without_matplotlib PROPERTIES LABELS "output;plot")
