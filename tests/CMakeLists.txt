@@ -61,6 +61,12 @@ add_test(NAME material_sweep
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)
 set_tests_properties(material_sweep PROPERTIES LABELS "scene;friction")
 
+# The command line a new user tries first.
+add_test(NAME command_line
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/command_line.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm)
+set_tests_properties(command_line PROPERTIES LABELS "unit;output")
+
 # What a run leaves to look at: the ParaView series, and the plots of every shipped prm's
 # output (skipped, saying so, where no Python has matplotlib).
 add_test(NAME field_series
