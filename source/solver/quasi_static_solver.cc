@@ -57,11 +57,12 @@ template <int dim, class VectorType>
 QuasiStaticSolver<dim, VectorType>::QuasiStaticSolver(System                        &system,
                                                       const NewtonParameters        &newton,
                                                       const PathFollowingParameters &stepping,
-                                                      const std::string   &output_directory,
-                                                      const unsigned int   output_interval,
-                                                      const dealii::Timer &run_clock)
+                                                      const std::string    &output_directory,
+                                                      const OutputSchedule &output_schedule,
+                                                      const FieldEncoding  &field_encoding,
+                                                      const dealii::Timer  &run_clock)
     : system(system), dg(system.model()), newton_parameters(newton), stepping(stepping),
-      output_interval(output_interval), thickness(dim == 2 ? dg.description().thickness : 1.),
+      frames(output_schedule), thickness(dim == 2 ? dg.description().thickness : 1.),
       clock(run_clock),
       pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(dg.communicator()) == 0),
       timers(dg.communicator(), pcout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times),
@@ -71,7 +72,7 @@ QuasiStaticSolver<dim, VectorType>::QuasiStaticSolver(System                    
                                                          measure_names(dg),
                                                          dg.communicator(),
                                                          pcout),
-      fields(dg, output_directory)
+      fields(dg, output_directory, field_encoding)
 {
   system.initialize_vector(x);
   system.initialize_vector(x_committed);
@@ -110,6 +111,7 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
                       std::max(dg.cohesive_law().nominal_inputs().mode_I_fracture_energy,
                                dg.cohesive_law().nominal_inputs().mode_II_fracture_energy) *
                           dg.interface().totals(dg.communicator()).area * thickness);
+  frames.start_stage();
   // The peak, the slope and the force columns are those of this stage's load.
   stage_peak    = PeakRecord();
   last_slope    = 0.;
@@ -543,8 +545,9 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
 
   if (dg.description().after_step)
     dg.description().after_step(new_peak);
-  if (output_interval > 0 && n_steps % output_interval == 0)
-    write_fields();
+  if (const auto frame =
+          frames.frame_after({n_steps, figures.force, figures.crack_ratio, new_peak}))
+    write_frame(*frame);
 }
 
 template <int dim, class VectorType>
@@ -628,9 +631,17 @@ template <int dim, class VectorType>
 void
 QuasiStaticSolver<dim, VectorType>::write_fields()
 {
+  if (const auto frame = frames.final_frame())
+    write_frame(*frame);
+}
+
+template <int dim, class VectorType>
+void
+QuasiStaticSolver<dim, VectorType>::write_frame(const unsigned int frame)
+{
   dealii::TimerOutput::Scope scope(timers, "output");
   system.evaluate(x_committed, ledger.committed_factors(), false);
-  fields.write(n_outputs++, travelled / stepping.loading_velocity, system.displacement());
+  fields.write(frame, travelled / stepping.loading_velocity, system.displacement());
 }
 
 template <int dim, class VectorType>
