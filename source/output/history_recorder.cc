@@ -34,7 +34,8 @@ HistoryRecorder::HistoryRecorder(const std::string              &file,
                                  const std::vector<LoadColumn>  &loads,
                                  const std::vector<std::string> &measures,
                                  const MPI_Comm                  communicator,
-                                 dealii::ConditionalOStream     &out)
+                                 dealii::ConditionalOStream     &out,
+                                 const std::vector<std::string> &extras)
     : out(out)
 {
   std::vector<std::string> columns = fixed_columns;
@@ -44,6 +45,7 @@ HistoryRecorder::HistoryRecorder(const std::string              &file,
     else
       columns.insert(columns.end(), {load.name + "_traction", load.name + "_displacement"});
   columns.insert(columns.end(), measures.begin(), measures.end());
+  columns.insert(columns.end(), extras.begin(), extras.end());
   if (dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
     {
       csv = std::make_unique<CsvWriter>(file, columns);
@@ -53,6 +55,20 @@ HistoryRecorder::HistoryRecorder(const std::string              &file,
 
 void
 HistoryRecorder::record(const HistoryRow &row)
+{
+  write(row);
+  // Formatted apart, so that the fixed notation does not stick to the terminal stream.
+  std::ostringstream line;
+  line << "  step " << std::setw(4) << row.step << "  load " << std::setw(11)
+       << scientific(row.figures.load_factor, 4) << "  it " << std::setw(2) << row.iterations
+       << "  |R| " << scientific(row.residual, 2) << "  crack " << std::fixed
+       << std::setprecision(3) << row.figures.crack_ratio << "  force "
+       << scientific(row.figures.force, 4);
+  out << line.str() << std::endl;
+}
+
+void
+HistoryRecorder::write(const HistoryRow &row)
 {
   if (csv)
     {
@@ -72,15 +88,8 @@ HistoryRecorder::record(const HistoryRow &row)
                                     row.wall};
       values.insert(values.end(), row.load_columns.begin(), row.load_columns.end());
       values.insert(values.end(), row.measures.begin(), row.measures.end());
+      values.insert(values.end(), row.extras.begin(), row.extras.end());
       csv->write_row(values);
     }
-  // Formatted apart, so that the fixed notation does not stick to the terminal stream.
-  std::ostringstream line;
-  line << "  step " << std::setw(4) << row.step << "  load " << std::setw(11)
-       << scientific(row.figures.load_factor, 4) << "  it " << std::setw(2) << row.iterations
-       << "  |R| " << scientific(row.residual, 2) << "  crack " << std::fixed
-       << std::setprecision(3) << row.figures.crack_ratio << "  force "
-       << scientific(row.figures.force, 4);
-  out << line.str() << std::endl;
 }
 } // namespace ljcz

@@ -56,7 +56,8 @@ ShearBox::declare_parameters(dealii::ParameterHandler &prm, const Flavor flavor)
         "0.001e6, 0.2e6, 0.4e6, 0.6e6, 0.8e6, 1.0e6, 1.2e6, 1.4e6, 1.6e6, 1.8e6, 2.1e6",
         Patterns::List(Patterns::Double(0.), 1),
         "Stage 1 of each sample: this normal stress on the top edge, held while "
-        "the sample is sheared [Pa]; one sample per value, >= 2 values for the fit.");
+        "the sample is sheared [Pa]; one sample per value, >= 2 values for the fit (a single "
+        "value runs one sample, without the fit).");
   prm.declare_entry("Maximum shear displacement",
                     mode_II ? "5e-3" : "1e-3",
                     Patterns::Double(0.),
@@ -91,10 +92,6 @@ ShearBox::ShearBox(dealii::ParameterHandler &prm, const Flavor flavor) : flavor(
               "Loading/Maximum shear displacement",
               maximum_shear_displacement,
               "> 0 (m)");
-  check_entry(flavor == Flavor::mode_II || normal_stresses.size() >= 2,
-              "Loading/Normal stresses",
-              prm.get("Loading/Normal stresses"),
-              "at least two values (a line is fitted)");
 
   // The law's inputs, for the Mohr-Coulomb envelope the direct shear fit is held against.
   const auto law = CohesiveLaws::create_cohesive_law<2>(prm);
@@ -106,7 +103,7 @@ ShearBox::Sample
 ShearBox::run_sample(const double normal_stress, const std::string &directory, const bool is_series)
 {
   SimulationParameters parameters = common;
-  parameters.output_directory      = directory;
+  parameters.output_directory     = directory;
   Simulation<2> runner(parameters, prm);
 
   auto &mesh = runner.model().triangulation();
@@ -247,8 +244,11 @@ ShearBox::run()
       sxy += sample.normal_stress * sample.peak_shear_stress;
       all_finished &= sample.finished;
     }
-  const double n        = samples.size();
-  const double slope    = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const double n      = samples.size();
+  const double spread = n * sxx - sx * sx;
+  // A line needs two distinct normal stresses; one sample is run for its own figures.
+  const bool   fitted   = spread > 1e-12 * n * sxx;
+  const double slope    = fitted ? (n * sxy - sx * sy) / spread : 0.;
   const double cohesion = (sy - slope * sx) / n;
   const double angle    = std::atan(slope) * 180. / M_PI;
 
@@ -260,37 +260,47 @@ ShearBox::run()
         series.write_row({sample.normal_stress, sample.peak_shear_stress});
 
       JsonObject figures;
-      figures.add_figure(
-          "friction_angle", angle, "degree", experiment_angle, "experiment (Cho et al.)");
-      figures.add_figure(
-          "cohesion", cohesion, "Pa", experiment_cohesion, "experiment (Cho et al.)");
-      figures.add_figure("friction_angle_vs_paper", angle, "degree", paper_angle, "paper (CDEM)");
-      figures.add_figure("cohesion_vs_paper", cohesion, "Pa", paper_cohesion, "paper (CDEM)");
-      figures.add_figure("friction_angle_vs_inputs",
-                         angle,
-                         "degree",
-                         friction_angle,
-                         "input friction angle (Mohr-Coulomb envelope of the inputs)");
-      figures.add_figure("cohesion_vs_inputs",
-                         cohesion,
-                         "Pa",
-                         shear_strength,
-                         "tau_max of the law (Mohr-Coulomb envelope of the inputs)");
+      if (fitted)
+        {
+          figures.add_figure(
+              "friction_angle", angle, "degree", experiment_angle, "experiment (Cho et al.)");
+          figures.add_figure(
+              "cohesion", cohesion, "Pa", experiment_cohesion, "experiment (Cho et al.)");
+          figures.add_figure(
+              "friction_angle_vs_paper", angle, "degree", paper_angle, "paper (CDEM)");
+          figures.add_figure("cohesion_vs_paper", cohesion, "Pa", paper_cohesion, "paper (CDEM)");
+          figures.add_figure("friction_angle_vs_inputs",
+                             angle,
+                             "degree",
+                             friction_angle,
+                             "input friction angle (Mohr-Coulomb envelope of the inputs)");
+          figures.add_figure("cohesion_vs_inputs",
+                             cohesion,
+                             "Pa",
+                             shear_strength,
+                             "tau_max of the law (Mohr-Coulomb envelope of the inputs)");
+        }
+      const std::string finished_message =
+          "all " + std::to_string(samples.size()) + " samples finished" +
+          (fitted ? "" : " (one normal stress: no Mohr-Coulomb fit)");
       JsonObject summary;
       summary.add("scene", "direct shear")
           .add("converged", all_finished)
           .add("message",
-               all_finished ? "all " + std::to_string(samples.size()) + " samples finished"
+               all_finished ? finished_message
                             : "some samples stopped early: see sample-NN/summary.json")
           .add("samples", static_cast<unsigned int>(samples.size()))
           .add("wall_seconds", clock.wall_time())
           .add("mpi_ranks", dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD))
           .add("figures", figures);
       write_json_file(common.output_directory + "/summary.json", summary);
-      std::cout << "Direct shear: fitted tau = " << slope << " sigma_n + " << cohesion
-                << " Pa: friction angle " << angle << " deg, cohesion " << cohesion
-                << " Pa (experiment 38.8 deg, 2.81 MPa). series.csv and summary.json in "
-                << common.output_directory << "/" << std::endl;
+      if (fitted)
+        std::cout << "Direct shear: fitted tau = " << slope << " sigma_n + " << cohesion
+                  << " Pa: friction angle " << angle << " deg, cohesion " << cohesion
+                  << " Pa (experiment 38.8 deg, 2.81 MPa). ";
+      else
+        std::cout << "Direct shear: one normal stress, no fit. ";
+      std::cout << "series.csv and summary.json in " << common.output_directory << "/" << std::endl;
     }
   return all_finished;
 }

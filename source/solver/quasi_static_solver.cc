@@ -28,29 +28,6 @@ displacement_loads(const DGModel<dim> &model)
     flags[k] = model.is_displacement_load(k);
   return flags;
 }
-
-template <int dim>
-std::vector<HistoryRecorder::LoadColumn>
-load_columns(const DGModel<dim> &model)
-{
-  const ModelDescription<dim>             &description = model.description();
-  std::vector<HistoryRecorder::LoadColumn> columns;
-  for (unsigned int k = 0; k < description.n_loads; ++k)
-    columns.push_back({k < description.load_names.size() ? description.load_names[k]
-                                                         : "load_" + std::to_string(k),
-                       model.is_displacement_load(k)});
-  return columns;
-}
-
-template <int dim>
-std::vector<std::string>
-measure_names(const DGModel<dim> &model)
-{
-  std::vector<std::string> names;
-  for (const PointMeasure<dim> &measure : model.description().measures)
-    names.push_back(measure.name);
-  return names;
-}
 } // namespace
 
 template <int dim, class VectorType>
@@ -67,8 +44,8 @@ QuasiStaticSolver<dim, VectorType>::QuasiStaticSolver(System                    
       timers(dg.communicator(), pcout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times),
       newton(system, newton_parameters, timers, pcout), control(this->stepping, pcout),
       ledger(displacement_loads(dg), thickness), history(output_directory + "/history.csv",
-                                                         load_columns(dg),
-                                                         measure_names(dg),
+                                                         history_load_columns(dg),
+                                                         history_measure_names(dg),
                                                          dg.communicator(),
                                                          pcout),
       fields(dg, output_directory)

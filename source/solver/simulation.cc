@@ -31,6 +31,7 @@ SimulationParameters::declare_parameters(dealii::ParameterHandler &prm,
   NewtonParameters::declare_parameters(prm);
   LinearSolverParameters::declare_parameters(prm);
   PathFollowingParameters::declare_parameters(prm, initial_increment, maximum_increment);
+  SolverParameters::declare_parameters(prm);
 }
 
 void
@@ -44,6 +45,11 @@ SimulationParameters::parse_parameters(dealii::ParameterHandler &prm)
   newton.parse_parameters(prm);
   linear_solver.parse_parameters(prm);
   path_following.parse_parameters(prm);
+  solver.parse_parameters(prm);
+  check_entry(solver.type == SolverParameters::Type::implicit || material.density > 0.,
+              "Elastic material/Density",
+              material.density,
+              "> 0 (kg/m^3) with Solver/Type = explicit");
 }
 
 namespace
@@ -113,6 +119,17 @@ Simulation<dim>::run(const std::string                                          
   dg->setup(with_measures);
   prepare_output_directory(parameters.output_directory);
 
+  if (parameters.solver.type == SolverParameters::Type::explicit_dynamics)
+    {
+      ExplicitSolver<dim> solver(*dg,
+                                 parameters.solver,
+                                 parameters.path_following.stop_force_fraction,
+                                 parameters.output_directory,
+                                 parameters.output_interval,
+                                 clock);
+      return run_stages(solver, scene, stages, figures);
+    }
+
   // Condense when the cohesive-face dofs are a small part of the problem.
   const double interface_dofs = dealii::Utilities::MPI::sum(
       double(dg->interface().n_faces() * dg->interface().dofs_per_face()), dg->communicator());
@@ -145,6 +162,39 @@ Simulation<dim>::drive(System                                                   
                                                              parameters.output_directory,
                                                              parameters.output_interval,
                                                              clock);
+  return run_stages(solver, scene, stages, figures);
+}
+
+namespace
+{
+/// What a run did, for its closing line.
+template <int dim, class VectorType>
+std::string
+work_done(const QuasiStaticSolver<dim, VectorType> &solver)
+{
+  return std::to_string(solver.steps()) + " steps, " + std::to_string(solver.total_iterations()) +
+         " Newton iterations";
+}
+
+template <int dim>
+std::string
+work_done(const ExplicitSolver<dim> &solver)
+{
+  std::ostringstream text;
+  text << solver.steps() << " time steps of " << solver.time_step() << " s";
+  return text.str();
+}
+} // namespace
+
+template <int dim>
+template <class Solver>
+bool
+Simulation<dim>::run_stages(
+    Solver                                                           &solver,
+    const std::string                                                &scene,
+    const std::vector<LoadStage>                                     &stages,
+    const std::function<void(const RunResults<dim> &, JsonObject &)> &figures)
+{
   solver.out() << "Scene '" << scene << "': " << dg->dof_handler().n_dofs() << " dofs, "
                << dg->dof_handler().get_triangulation().n_global_active_cells() << " cells, "
                << dealii::Utilities::MPI::sum(dg->interface().n_faces(), dg->communicator())
@@ -170,8 +220,7 @@ Simulation<dim>::drive(System                                                   
     write_json_file(parameters.output_directory + "/summary.json", summary);
 
   solver.out() << (finished ? "Finished: " : "Stopped: ") << solver.message() << " after "
-               << solver.steps() << " steps, " << solver.total_iterations()
-               << " Newton iterations, " << solver.wall_seconds() << " s. Results in "
+               << work_done(solver) << ", " << solver.wall_seconds() << " s. Results in "
                << parameters.output_directory << "/" << std::endl;
   return finished;
 }

@@ -303,4 +303,115 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
               measure_name,
               "a column name");
 }
+
+void
+SolverParameters::declare_parameters(ParameterHandler &prm)
+{
+  prm.enter_subsection("Solver");
+  prm.declare_entry(
+      "Type",
+      "implicit",
+      Patterns::Selection("implicit|explicit"),
+      "'implicit': quasi-static load stepping by Newton with path following (subsections "
+      "Nonlinear solver, Linear solver, Path following). 'explicit': the dynamic baseline "
+      "of the paper's CDEM runs, central differences on the same DG discretisation (the "
+      "bulk matrix applied, never factorised; the same cohesive faces) with a lumped mass "
+      "from Elastic material/Density, damping and each stage's load factor driven at "
+      "Explicit/Loading velocity; of Path following it uses only Stop force fraction, and "
+      "Output interval counts history rows. Only displacement loads can be driven.");
+  prm.enter_subsection("Explicit");
+  prm.declare_entry("Loading velocity",
+                    "1e-2",
+                    Patterns::Double(0.),
+                    "Rate of the load factor each stage drives (a grip or platen velocity; the "
+                    "paper's 1e-8 would take 1e10 steps): the slower, the closer to "
+                    "quasi-static [m/s]; range > 0.");
+  prm.declare_entry("Velocity ramp",
+                    "1",
+                    Patterns::Double(0.),
+                    "Each stage's velocity rises smoothly from zero over this many periods "
+                    "2 pi / omega_min of the slowest mode; 0 = at once, which sends a stress "
+                    "wave rho c v through the body [-]; range >= 0.");
+  prm.declare_entry("Damping",
+                    "local",
+                    Patterns::Selection("local|mass-proportional|none"),
+                    "'local': CDEM's local non-viscous damping, a force -alpha |f| sign(v) on "
+                    "each dof with f its unbalanced force; 'mass-proportional': C = beta M; "
+                    "'none'.");
+  prm.declare_entry("Damping coefficient",
+                    "0.8",
+                    Patterns::Double(0.),
+                    "'local': alpha, CDEM's default 0.8 [-], range [0, 1); "
+                    "'mass-proportional': the fraction of critical damping of the slowest "
+                    "mode, beta = 2 zeta omega_min [-], range >= 0.");
+  prm.declare_entry("Time step safety factor",
+                    "0.9",
+                    Patterns::Double(0.),
+                    "The time step as a fraction of the critical step 2 / omega_max (over "
+                    "sqrt(1 + alpha) with local damping), omega_max estimated (Lanczos) for "
+                    "the lumped mass and the bulk matrix plus the cohesive faces at the law's "
+                    "stiffest response; printed at the start [-]; range > 0 (above 1 the run "
+                    "is unstable and stops; on the Mode-I block 1.0 ran, 1.02 did not).");
+  prm.declare_entry("Mass scaling",
+                    "1",
+                    Patterns::Double(0.),
+                    "Multiplies the density of the mass matrix: the time step grows with its "
+                    "square root, and so does the inertia, as a faster loading would [-]; "
+                    "range > 0.");
+  prm.declare_entry("History interval",
+                    "1000",
+                    Patterns::Integer(1),
+                    "A history.csv row every this many time steps (and at the end of each "
+                    "stage) [-]; range >= 1.");
+  prm.declare_entry("Maximum time steps",
+                    "100000000",
+                    Patterns::Integer(1),
+                    "The run stops (not converged) after this many time steps [-]; range >= 1.");
+  prm.leave_subsection();
+  prm.leave_subsection();
+}
+
+std::string
+SolverParameters::name(const Damping damping)
+{
+  switch (damping)
+    {
+    case Damping::local:
+      return "local";
+    case Damping::mass_proportional:
+      return "mass-proportional";
+    case Damping::none:
+      return "none";
+    }
+  return "";
+}
+
+void
+SolverParameters::parse_parameters(ParameterHandler &prm)
+{
+  prm.enter_subsection("Solver");
+  type = prm.get("Type") == "explicit" ? Type::explicit_dynamics : Type::implicit;
+  prm.enter_subsection("Explicit");
+  loading_velocity         = prm.get_double("Loading velocity");
+  velocity_ramp            = prm.get_double("Velocity ramp");
+  const std::string chosen = prm.get("Damping");
+  damping                  = chosen == "local"               ? Damping::local
+                             : chosen == "mass-proportional" ? Damping::mass_proportional
+                                                             : Damping::none;
+  damping_coefficient      = prm.get_double("Damping coefficient");
+  time_step_factor         = prm.get_double("Time step safety factor");
+  mass_scaling             = prm.get_double("Mass scaling");
+  history_interval         = prm.get_integer("History interval");
+  maximum_time_steps       = prm.get_integer("Maximum time steps");
+  prm.leave_subsection();
+  prm.leave_subsection();
+  const std::string path = "Solver/Explicit/";
+  check_entry(loading_velocity > 0., path + "Loading velocity", loading_velocity, "> 0 (m/s)");
+  check_entry(damping != Damping::local || damping_coefficient < 1.,
+              path + "Damping coefficient",
+              damping_coefficient,
+              "a value in [0, 1) with Damping = local");
+  check_entry(time_step_factor > 0., path + "Time step safety factor", time_step_factor, "> 0");
+  check_entry(mass_scaling > 0., path + "Mass scaling", mass_scaling, "> 0");
+}
 } // namespace ljcz

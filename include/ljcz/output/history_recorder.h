@@ -26,14 +26,17 @@ struct HistoryRow
   std::vector<double> load_columns;
   /// The model's measures.
   std::vector<double> measures;
+  /// The solver's own columns, after the measures.
+  std::vector<double> extras;
 };
 
 /**
  * history.csv (doc/outputs.md) and the progress line of every converged step. The
  * fixed columns come first, then per load factor two columns named by the scene
  * ("<name>_displacement", "<name>_force" for a displacement load, "<name>_traction",
- * "<name>_displacement" for a traction), then the measures. Rank 0 writes; a row of
- * zeros stands for the unloaded start.
+ * "<name>_displacement" for a traction), then the measures, then the solver's own columns
+ * (the explicit solver's kinetic and damping energy). Rank 0 writes; a row of zeros stands
+ * for the unloaded start.
  */
 class HistoryRecorder
 {
@@ -48,16 +51,46 @@ public:
                   const std::vector<LoadColumn>  &loads,
                   const std::vector<std::string> &measures,
                   MPI_Comm                        communicator,
-                  dealii::ConditionalOStream     &out);
+                  dealii::ConditionalOStream     &out,
+                  const std::vector<std::string> &extras = {});
 
   /// Write the row and print the progress line.
   void
   record(const HistoryRow &row);
 
+  /// Write the row only (a solver that prints its own progress).
+  void
+  write(const HistoryRow &row);
+
 private:
   std::unique_ptr<CsvWriter>  csv;
   dealii::ConditionalOStream &out;
 };
+
+/// The history columns of a model's load factors, named by its scene.
+template <class Model>
+std::vector<HistoryRecorder::LoadColumn>
+history_load_columns(const Model &model)
+{
+  const auto                              &description = model.description();
+  std::vector<HistoryRecorder::LoadColumn> columns;
+  for (unsigned int k = 0; k < description.n_loads; ++k)
+    columns.push_back({k < description.load_names.size() ? description.load_names[k]
+                                                         : "load_" + std::to_string(k),
+                       model.is_displacement_load(k)});
+  return columns;
+}
+
+/// The history columns of a model's measures.
+template <class Model>
+std::vector<std::string>
+history_measure_names(const Model &model)
+{
+  std::vector<std::string> names;
+  for (const auto &measure : model.description().measures)
+    names.push_back(measure.name);
+  return names;
+}
 } // namespace ljcz
 
 #endif

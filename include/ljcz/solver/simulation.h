@@ -4,6 +4,7 @@
 #include <ljcz/base/json_writer.h>
 #include <ljcz/laws/cohesive_law.h>
 #include <ljcz/model/dg_model.h>
+#include <ljcz/solver/explicit_solver.h>
 #include <ljcz/solver/quasi_static_solver.h>
 #include <ljcz/solver/solver_parameters.h>
 
@@ -28,6 +29,7 @@ struct SimulationParameters
   NewtonParameters         newton;
   LinearSolverParameters   linear_solver;
   PathFollowingParameters  path_following;
+  SolverParameters         solver;
 
   /// Declare them; the increments' defaults are the scene's.
   static void
@@ -53,8 +55,9 @@ template <int dim> struct RunResults
 
 /**
  * Runs a meshed scene: the scene builds the mesh in model().triangulation(),
- * then run() sets up the DG model, picks the linear-solver strategy, drives
- * the stages and writes summary.json with the scene's figures.
+ * then run() sets up the DG model, picks the solver (Solver/Type) and for the
+ * implicit one the linear-solver strategy, drives the stages and writes
+ * summary.json with the scene's figures.
  */
 template <int dim> class Simulation
 {
@@ -72,6 +75,7 @@ public:
       const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
 
 private:
+  /// The quasi-static solver on the equilibrium system of the chosen strategy.
   template <class System>
   bool
   drive(System                                                           &system,
@@ -79,9 +83,17 @@ private:
         const std::vector<LoadStage>                                     &stages,
         const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
 
+  /// Either solver through the stages, then the fields and summary.json.
+  template <class Solver>
+  bool
+  run_stages(Solver                                                           &solver,
+             const std::string                                                &scene,
+             const std::vector<LoadStage>                                     &stages,
+             const std::function<void(const RunResults<dim> &, JsonObject &)> &figures);
+
   /// Started when the scene is set up: wall_seconds count from here.
   dealii::Timer                                         clock;
-  SimulationParameters                                 parameters;
+  SimulationParameters                                  parameters;
   std::shared_ptr<const CohesiveLaws::CohesiveLaw<dim>> cohesive_law;
   std::unique_ptr<DGModel<dim>>                         dg;
 };

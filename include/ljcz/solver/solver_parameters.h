@@ -89,6 +89,49 @@ struct PathFollowingParameters
   void
   parse_parameters(dealii::ParameterHandler &prm);
 };
+/**
+ * Entries of subsection "Solver": which solver runs a meshed scene. 'implicit' is the
+ * quasi-static Newton solver (subsections Nonlinear solver, Linear solver, Path
+ * following); 'explicit' the dynamic baseline of the paper's CDEM runs (subsection
+ * Explicit): central differences on the same DG discretisation, a lumped mass from the
+ * density, damping, each stage's load factor driven at a loading velocity.
+ */
+struct SolverParameters
+{
+  enum class Type
+  {
+    implicit,
+    explicit_dynamics
+  };
+
+  enum class Damping
+  {
+    /// CDEM's (and FLAC's) local non-viscous damping: a force -alpha |f| sign(v) per dof.
+    local,
+    /// C = beta M, beta set from a fraction of critical damping of the slowest mode.
+    mass_proportional,
+    none
+  };
+
+  Type         type                = Type::implicit;
+  double       loading_velocity    = 1e-2;
+  double       velocity_ramp       = 1.;
+  Damping      damping             = Damping::local;
+  double       damping_coefficient = 0.8;
+  double       time_step_factor    = 0.9;
+  double       mass_scaling        = 1.;
+  unsigned int history_interval    = 1000;
+  unsigned int maximum_time_steps  = 100000000;
+
+  /// The entry's value of a damping.
+  static std::string
+  name(Damping damping);
+
+  static void
+  declare_parameters(dealii::ParameterHandler &prm);
+  void
+  parse_parameters(dealii::ParameterHandler &prm);
+};
 } // namespace ljcz
 
 #endif
