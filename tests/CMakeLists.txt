@@ -60,3 +60,13 @@ add_test(NAME material_sweep
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/material_sweep.py $<TARGET_FILE:ljcz>
                  ${CMAKE_SOURCE_DIR}/prm/mode_I.prm ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)
 set_tests_properties(material_sweep PROPERTIES LABELS "scene;friction")
+
+# The explicit solver (issue 14): Mode-I physics, the critical step, two ranks.
+add_test(NAME scene_mode_I_explicit
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_mode_I_explicit.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(scene_mode_I_explicit PROPERTIES LABELS "scene;explicit")
+add_test(NAME mpi_equals_serial_explicit
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equals_serial_explicit.py $<TARGET_FILE:ljcz>
+                 ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(mpi_equals_serial_explicit PROPERTIES LABELS "mpi;explicit" PROCESSORS 2)

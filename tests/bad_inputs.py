@@ -40,9 +40,10 @@ $EndElements
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
 
 
-def make_mode_I_prm(output, geometry, measure):
+def make_mode_I_prm(output, geometry, measure, extra=""):
     """A Mode-I tension prm: `geometry` entries go into subsection Geometry, `measure` entries
-    into Path following/Two-point measure (with Control = two-point when there are any)."""
+    into Path following/Two-point measure (with Control = two-point when there are any),
+    `extra` lines at the end."""
     lines = ["set Scene = mode I tension", "set Output directory = " + output, "subsection Geometry"]
     for key, value in geometry.items():
         lines.append("  set %s = %s" % (key, value))
@@ -52,6 +53,7 @@ def make_mode_I_prm(output, geometry, measure):
                   "  subsection Two-point measure"]
         lines += ["    set %s = %s" % item for item in measure.items()]
         lines += ["  end", "end"]
+    lines.append(extra)
     return "\n".join(lines) + "\n"
 
 
@@ -60,7 +62,7 @@ def make_prm(output, lj=None, model="lennard-jones", path="0,0; 1e-4,0", extra="
     """A material-point prm: `lj` entries go into subsection Lennard-Jones. With `mode_I`
     (Geometry entries) and `measure`, a Mode-I tension prm instead."""
     if mode_I is not None:
-        return make_mode_I_prm(output, mode_I, measure)
+        return make_mode_I_prm(output, mode_I, measure, extra)
     lines = []
     if scene:
         lines.append("set Scene = material point")
@@ -139,6 +141,16 @@ def main():
         ("measure point outside the body",
          dict(mode_I={}, measure={"First point": "0.05, 0.09", "Second point": "0.05, 0.37"}),
          ["Second point"], "0.37"),
+        # The explicit solver's inputs (Mode-I tension).
+        ("explicit without density",
+         dict(mode_I={}, extra="subsection Elastic material\n set Density = 0\nend\n"
+              "subsection Solver\n set Type = explicit\nend"), ["Density"], "0"),
+        ("local damping coefficient 1",
+         dict(mode_I={}, extra="subsection Solver\n set Type = explicit\n subsection Explicit\n"
+              "  set Damping coefficient = 1\n end\nend"), ["Damping coefficient"], "1"),
+        ("loading velocity 0",
+         dict(mode_I={}, extra="subsection Solver\n set Type = explicit\n subsection Explicit\n"
+              "  set Loading velocity = 0\n end\nend"), ["Loading velocity"], "0"),
     ]
 
     with tempfile.TemporaryDirectory(prefix="ljcz-bad-inputs-") as tmp:

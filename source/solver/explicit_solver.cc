@@ -28,6 +28,19 @@ plain(const double value)
   return text.str();
 }
 
+/// a . b, the owned part summed in extended precision: a sum of double rounding would
+/// depend on how the dofs are split between the ranks, and history rows must not.
+double
+partition_independent_dot(const dealii::TrilinosWrappers::MPI::Vector &a,
+                          const dealii::TrilinosWrappers::MPI::Vector &b,
+                          const MPI_Comm                               communicator)
+{
+  long double sum = 0.;
+  for (unsigned int i = 0; i < a.locally_owned_size(); ++i)
+    sum += static_cast<long double>(a.begin()[i]) * b.begin()[i];
+  return dealii::Utilities::MPI::sum(static_cast<double>(sum), communicator);
+}
+
 /// The servo moves its load by this fraction of the force error per step, measured on the
 /// load's own stiffness g . K g (the response before the body around it follows): slow
 /// against the dynamics of the body, fast against the loading.
@@ -298,15 +311,16 @@ ExplicitSolver<dim>::evaluate_and_accelerate()
 
   // Local sums, reduced in one call: the conjugates, the kinetic energy, the damping power
   // and the interface's broken area and cohesive dissipation.
-  std::vector<double> local(n_loads + 4, 0.);
-  const unsigned int  n_local = x.locally_owned_size();
-  const double       *f       = internal_force.begin();
+  // Summed in extended precision, as in partition_independent_dot.
+  std::vector<long double> local(n_loads + 4, 0.);
+  const unsigned int       n_local = x.locally_owned_size();
+  const double            *f       = internal_force.begin();
   for (unsigned int k = 0; k < n_loads; ++k)
     {
       const double *g = dg.is_displacement_load(k) ? dg.lift(k).begin() : u.begin();
       const double *w = dg.is_displacement_load(k) ? f : dg.traction_load(k).begin();
       for (unsigned int i = 0; i < n_local; ++i)
-        local[k] += g[i] * w[i];
+        local[k] += static_cast<long double>(g[i]) * w[i];
     }
 
   using Damping       = SolverParameters::Damping;
@@ -316,7 +330,7 @@ ExplicitSolver<dim>::evaluate_and_accelerate()
   const double *m_inv = inverse_mass.begin();
   const double *f_ext = external_force.begin();
   double       *v     = velocity.begin();
-  double        kinetic_sum = 0., damping_power = 0.;
+  long double   kinetic_sum = 0., damping_power = 0.;
   for (unsigned int i = 0; i < n_local; ++i)
     {
       if (m_inv[i] == 0.)
@@ -341,8 +355,8 @@ ExplicitSolver<dim>::evaluate_and_accelerate()
   local[n_loads + 1]        = damping_power;
   local[n_loads + 2]        = own.broken_area;
   local[n_loads + 3]        = own.dissipation_cohesive;
-  std::vector<double> sums(local.size());
-  dealii::Utilities::MPI::sum(local, dg.communicator(), sums);
+  std::vector<double> sums(local.begin(), local.end());
+  dealii::Utilities::MPI::sum(sums, dg.communicator(), sums);
 
   for (unsigned int k = 0; k < n_loads; ++k)
     {
@@ -378,7 +392,8 @@ ExplicitSolver<dim>::record(const LoadStage &stage)
   figures.force                = conjugates[k] * thickness;
   figures.crack_ratio          = totals.area > 0. ? totals.broken_area / totals.area : 0.;
   figures.work_external        = work * thickness;
-  figures.energy_elastic       = 0.5 * (u * bulk_force) * thickness;
+  figures.energy_elastic =
+      0.5 * partition_independent_dot(u, bulk_force, dg.communicator()) * thickness;
   figures.energy_interface     = totals.stored_energy * thickness;
   figures.dissipation_cohesive = totals.dissipation_cohesive * thickness;
   figures.dissipation_friction = totals.dissipation_friction * thickness;

@@ -84,6 +84,19 @@ stiffest_tangent(const CohesiveLaws::CohesiveLaw<dim> &law)
   return stiffest;
 }
 
+/// An estimate to six significant digits. The Lanczos values differ between partitions in
+/// their last digits (the bottom of the spectrum converges slowly, to 1e-12 or so); the step,
+/// the ramp and the damping follow these figures, and a run on any number of ranks must
+/// take the same steps.
+double
+rounded(const double value)
+{
+  if (!(value > 0.))
+    return value;
+  const double scale = std::pow(10., std::floor(std::log10(value)) - 5.);
+  return std::round(value / scale) * scale;
+}
+
 /// The extreme eigenvalues of M^-1 `matrix` on the free dofs.
 std::pair<double, double>
 extreme_eigenvalues(const dealii::TrilinosWrappers::SparseMatrix &matrix,
@@ -139,7 +152,7 @@ estimate_frequencies(DGModel<dim> &model, const typename DGModel<dim>::VectorTyp
   rhs.compress(dealii::VectorOperation::insert);
 
   estimate.highest_bulk =
-      std::sqrt(extreme_eigenvalues(model.bulk_matrix(), inverse_mass, free, rhs).second);
+      rounded(std::sqrt(extreme_eigenvalues(model.bulk_matrix(), inverse_mass, free, rhs).second));
 
   // The faces' tangent at the unloaded state carries the initial normal stiffness k0 on
   // the normal jumps; scaled to the stiffest tangent it bounds the faces in compression.
@@ -166,8 +179,8 @@ estimate_frequencies(DGModel<dim> &model, const typename DGModel<dim>::VectorTyp
   stiffest.compress(dealii::VectorOperation::add);
 
   const auto [lowest, highest] = extreme_eigenvalues(stiffest, inverse_mass, free, rhs);
-  estimate.highest             = std::sqrt(highest);
-  estimate.lowest              = std::sqrt(std::max(lowest, 0.));
+  estimate.highest             = rounded(std::sqrt(highest));
+  estimate.lowest              = rounded(std::sqrt(std::max(lowest, 0.)));
   return estimate;
 }
 
