@@ -3,10 +3,11 @@
 
 Usage: scene_mode_I_explicit.py <ljcz> <prm/mode_I.prm>
 
-The references are computed here from the prm's inputs: the peak traction is the tensile
-strength sigma_t, the cohesive dissipation G_I x width x thickness, and the energy balance
-W_ext = E_elastic + E_interface + D_cohesive + D_friction + E_kinetic + D_damping is formed
-from the history columns of the last row.
+The references are computed here from the inputs of the run (t.Inputs): the peak traction
+is the tensile strength sigma_t, the cohesive dissipation G_I x width x thickness. The
+energy balance W = E_elastic + E_interface + D_cohesive + D_friction + E_kinetic + D_damping
+takes W from the history (a row every time step, the trapezoidal sum of grip force times
+grip displacement, as the scheme's own work), the other terms from its last row.
 
 - Undamped at 5 cm/s (the peak is reached after about 20 periods of the slowest mode, the
   velocity rising smoothly over the first): peak, dissipation and balance within 2 %, the
@@ -18,7 +19,6 @@ from the history columns of the last row.
 """
 
 import math
-import re
 import sys
 import tempfile
 
@@ -29,32 +29,28 @@ ENERGY_TERMS = ("energy_elastic", "energy_interface", "dissipation_cohesive", "d
                 "energy_kinetic", "dissipation_damping")
 
 
-def entry(text, name):
-    """The value of `set <name> = <value>` in a prm text (the last one wins, as in deal.II)."""
-    values = re.findall(r"^\s*set\s+%s\s*=\s*(\S+)" % re.escape(name), text, re.MULTILINE)
-    return float(values[-1])
-
-
 def explicit(velocity, damping="none", coefficient=0., factor=0.9, stop_fraction=0.):
     return ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
             "  set Loading velocity = %g\n  set Damping = %s\n  set Damping coefficient = %g\n"
-            "  set Time step safety factor = %g\n  set History interval = 500\n end\nend\n"
+            "  set Time step safety factor = %g\n  set History interval = 1\n end\nend\n"
             "subsection Path following\n set Stop force fraction = %g\nend\n"
             % (velocity, damping, coefficient, factor, stop_fraction))
 
 
-def balance_error(header, row):
-    value = dict(zip(header, row))
-    accounted = sum(value[name] for name in ENERGY_TERMS)
-    return abs(value["work_external"] - accounted) / abs(value["work_external"]), value
+def balance_error(header, rows):
+    """The balance error at the last row, the work summed from the rows; the last row."""
+    work = t.external_work(header, rows, [("grip_displacement", "grip_force")])
+    last = dict(zip(header, rows[-1]))
+    accounted = sum(last[name] for name in ENERGY_TERMS)
+    return abs(work - accounted) / abs(work), last
 
 
 def main():
     ljcz, base = sys.argv[1], sys.argv[2]
-    text = open(base).read()
-    area = entry(text, "Width") * entry(text, "Thickness")
-    sigma_t = entry(text, "Tensile strength")
-    fracture_energy = entry(text, "Mode I fracture energy")
+    inputs = t.Inputs(ljcz, base)
+    law = t.LawInputs(inputs)
+    area = inputs.number("Geometry/Width") * inputs.number("Geometry/Thickness")
+    sigma_t, fracture_energy = law.sigma_t, law.G_I
     checks = t.Checks()
     with tempfile.TemporaryDirectory(prefix="ljcz-explicit-") as tmp:
         prm, output = t.write_prm(base, tmp, "undamped", explicit(5e-2))
@@ -70,7 +66,7 @@ def main():
         checks.check(t.all_finite(rows), "undamped: history.csv holds finite numbers only")
         error = summary["peak_force"] / area / sigma_t - 1.
         checks.check(abs(error) <= TOLERANCE, "undamped: peak traction vs sigma_t %.3e (limit 2e-2)" % error)
-        error, last = balance_error(header, rows[-1])
+        error, last = balance_error(header, rows)
         checks.check(error <= TOLERANCE, "undamped: energy balance error %.3e (limit 2e-2)" % error)
         error = last["dissipation_cohesive"] / (fracture_energy * area) - 1.
         checks.check(abs(error) <= TOLERANCE,
@@ -84,7 +80,7 @@ def main():
         checks.check(result.returncode == 0, "local damping: exit code %d (%s)" % (result.returncode,
                                                                                  result.stderr.strip()))
         summary, header, rows = t.read_outputs(output)
-        error, last = balance_error(header, rows[-1])
+        error, last = balance_error(header, rows)
         share = last["dissipation_damping"] / last["work_external"]
         checks.check(share >= 0.1, "local damping: damping work %.3f of the work put in (>= 0.1)" % share)
         checks.check(error <= TOLERANCE, "local damping: energy balance error %.3e (limit 2e-2)" % error)
