@@ -1,0 +1,211 @@
+#!/usr/bin/python3
+"""Error against run time, implicit against explicit, on the same scenes (issue 14).
+
+    /usr/bin/python3 benchmarks/error_vs_run_time.py [--scene mode-I|direct-shear]
+
+For each scene: a converged implicit reference on a finer mesh, then the implicit solver
+over meshes x load increments and the explicit solver over meshes x loading velocities x
+damping, one process each. The time compared is the run's own wall time (summary.json
+`wall_seconds`: mesh, setup, the critical-step estimate, the steps, the output), not the
+process's: the start of the process (MPI, Trilinos, deal.II; about 3 s on a loaded machine,
+the same for both solvers) would hide the solvers' difference; the process times are in the
+CSV as well. The error of a run is that of its peak force
+against the reference's, and for Mode I that of the cohesive dissipation at separation
+against the reference's (the direct shear samples stop after the peak, at a point that
+depends on the run, so only the peak is compared there). Each run's peak is also compared
+with the implicit run on its own mesh with the smallest increments (`peak_error_same_mesh`):
+the solver's error without the mesh's.
+
+Writes results/error_vs_run_time.csv (every run), one PNG per scene
+(results/error_vs_run_time_<scene>.png, error against wall time, log-log, both solvers) and
+prints the tables of doc/error-vs-run-time.md: for 1 % and 0.1 % peak error (against the
+reference, then against the same mesh), the run time of the fastest run of each solver that
+reaches it, and their ratio. A solver that reaches an
+error in none of its runs is reported with its best error and that run's time.
+
+Wall times are those of this machine at the time of the run: on a shared machine they are
+noisy (the figures of one run, not medians); the ratios are what the benchmark is for.
+"""
+
+import argparse
+import json
+import os
+import tempfile
+
+import bench_tools as b
+
+TARGETS = (1e-2, 1e-3)
+
+
+def mesh_settings(cells):
+    return "subsection Geometry\n set Cells along width = %d\n set Cells along height = %d\nend\n" % cells
+
+
+def implicit_settings(initial, maximum):
+    return ("subsection Path following\n set Initial increment = %g\n set Maximum increment = %g\nend\n"
+            % (initial, maximum))
+
+
+def explicit_settings(velocity, damping, coefficient):
+    return ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
+            "  set Loading velocity = %g\n  set Damping = %s\n  set Damping coefficient = %g\n"
+            "  set History interval = 5000\n end\nend\n" % (velocity, damping, coefficient))
+
+
+# Per scene: the prm, settings every run of it takes, the reference (finer mesh, small
+# increments) and the runs: (solver, cells, implicit (initial, maximum increment) or
+# explicit (velocity, damping, coefficient)).
+SCENES = {
+    "mode-I": dict(
+        prm="mode_I.prm",
+        common="",
+        dissipation=True,
+        reference=((20, 40), (1e-6, 2.5e-6)),
+        runs=[("implicit", (10, 20), (1e-6, 4e-5)), ("implicit", (10, 20), (1e-6, 2e-5)),
+              ("implicit", (10, 20), (1e-6, 1e-5)), ("implicit", (20, 40), (1e-6, 2e-5)),
+              ("explicit", (10, 20), (1e-1, "none", 0.)), ("explicit", (10, 20), (5e-2, "none", 0.)),
+              ("explicit", (10, 20), (2e-2, "none", 0.)), ("explicit", (20, 40), (5e-2, "none", 0.)),
+              ("explicit", (10, 20), (1e-1, "local", 0.8)), ("explicit", (10, 20), (2e-2, "local", 0.8))]),
+    "direct-shear": dict(
+        prm="direct_shear.prm",
+        # One sample of the series, at 1 MPa normal stress.
+        common="subsection Loading\n set Normal stresses = 1e6\nend\n",
+        dissipation=False,
+        reference=((40, 40), (2.5e-7, 1e-6)),
+        runs=[("implicit", (20, 20), (1e-6, 5e-6)), ("implicit", (20, 20), (1e-6, 2.5e-6)),
+              ("implicit", (20, 20), (5e-7, 1e-6)), ("implicit", (10, 10), (1e-6, 5e-6)),
+              ("explicit", (20, 20), (5e-2, "none", 0.)), ("explicit", (20, 20), (2e-2, "none", 0.)),
+              ("explicit", (20, 20), (1e-2, "none", 0.)), ("explicit", (10, 10), (2e-2, "none", 0.)),
+              ("explicit", (20, 20), (2e-2, "local", 0.8))]),
+}
+
+
+def run_one(scene, spec, solver, cells, parameters, tmp, name):
+    base = open(os.path.join(b.ROOT, "prm", spec["prm"])).read()
+    settings = base + "\n" + spec["common"] + mesh_settings(cells)
+    settings += implicit_settings(*parameters) if solver == "implicit" else explicit_settings(*parameters)
+    summary, wall, _ = b.run(settings, tmp, name)
+    if scene == "direct-shear":
+        # The series' summary.json has the samples' figures one level down.
+        with open(os.path.join(tmp, name, "sample-00", "summary.json")) as handle:
+            summary = json.load(handle)
+    return summary, wall
+
+
+def label(solver, cells, parameters):
+    if solver == "implicit":
+        return "implicit %dx%d, max increment %g m" % (cells[0], cells[1], parameters[1])
+    velocity, damping, coefficient = parameters
+    return "explicit %dx%d, %g m/s, damping %s%s" % (
+        cells[0], cells[1], velocity, damping, " %g" % coefficient if damping != "none" else "")
+
+
+def fastest(rows, solver, target, error):
+    """The fastest run of `solver` whose `error` is <= target, else (None, best run)."""
+    own = [row for row in rows if row["solver"] == solver]
+    reaching = [row for row in own if row[error] <= target]
+    if reaching:
+        return min(reaching, key=lambda row: row["run_seconds"]), None
+    return None, min(own, key=lambda row: row[error])
+
+
+def table_rows(scene, rows, error):
+    lines = []
+    for target in TARGETS:
+        implicit, implicit_best = fastest(rows, "implicit", target, error)
+        explicit, explicit_best = fastest(rows, "explicit", target, error)
+
+        def cell(run, best):
+            if run:
+                return "%.2f s (%s)" % (run["run_seconds"], run["label"])
+            return "not reached; best %.2e in %.2f s (%s)" % (best[error], best["run_seconds"],
+                                                               best["label"])
+        if implicit and explicit:
+            ratio = "%.0f" % (explicit["run_seconds"] / implicit["run_seconds"])
+        elif implicit:
+            ratio = "explicit not reached"
+        else:
+            ratio = "-"
+        lines.append([scene, "%g %%" % (100 * target), cell(implicit, implicit_best),
+                      cell(explicit, explicit_best), ratio])
+    return lines
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--scene", choices=sorted(SCENES), action="append")
+    scenes = parser.parse_args().scene or list(SCENES)
+    rows, table, table_same_mesh = [], [], []
+    with tempfile.TemporaryDirectory(prefix="ljcz-bench-") as tmp:
+        for scene in scenes:
+            spec = SCENES[scene]
+            cells, increments = spec["reference"]
+            reference, wall = run_one(scene, spec, "implicit", cells, increments, tmp, scene + "-reference")
+            peak_ref, dissipation_ref = reference["peak_force"], reference["dissipation_cohesive"]
+            print("%s reference: %s: peak force %.7g N, cohesive dissipation %.7g J, %.1f s"
+                  % (scene, label("implicit", cells, increments), peak_ref, dissipation_ref, wall))
+            scene_rows = []
+            for number, (solver, cells, parameters) in enumerate(spec["runs"]):
+                summary, wall = run_one(scene, spec, solver, cells, parameters, tmp, "%s-%02d" % (scene, number))
+                row = dict(scene=scene, solver=solver, label=label(solver, cells, parameters),
+                           cells="%dx%d" % cells, dofs=summary["n_dofs"],
+                           parameters=" ".join(str(p) for p in parameters),
+                           steps=summary["steps"], converged=summary["converged"],
+                           wall_seconds=wall, run_seconds=summary["wall_seconds"],
+                           peak_force=summary["peak_force"],
+                           peak_error=abs(summary["peak_force"] - peak_ref) / peak_ref,
+                           dissipation_error=(abs(summary["dissipation_cohesive"] - dissipation_ref)
+                                              / dissipation_ref if spec["dissipation"] else float("nan")),
+                           energy_balance_error=summary["energy_balance_error"])
+                print("  %-58s %6.2f s (process %6.2f s)  peak error %.2e  dissipation error %.2e  (%s)"
+                      % (row["label"], row["run_seconds"], wall, row["peak_error"], row["dissipation_error"],
+                         summary["message"]))
+                scene_rows.append(row)
+            for row in scene_rows:
+                own_mesh = [other for other in scene_rows
+                            if other["solver"] == "implicit" and other["cells"] == row["cells"]]
+                finest = min(own_mesh, key=lambda other: float(other["parameters"].split()[1]))
+                row["peak_error_same_mesh"] = abs(row["peak_force"] - finest["peak_force"]) / finest["peak_force"]
+            rows += scene_rows
+            table += table_rows(scene, scene_rows, "peak_error")
+            table_same_mesh += table_rows(scene, scene_rows, "peak_error_same_mesh")
+            plot(scene, scene_rows, spec["dissipation"])
+
+    header = ["scene", "solver", "cells", "dofs", "parameters", "steps", "converged", "wall_seconds",
+              "run_seconds", "peak_force", "peak_error", "peak_error_same_mesh", "dissipation_error",
+              "energy_balance_error"]
+    b.write_csv("error_vs_run_time.csv", header, [[row[key] for key in header] for row in rows])
+    columns = ["scene", "peak error", "implicit: fastest run reaching it", "explicit: fastest run reaching it",
+               "run time ratio explicit / implicit"]
+    print("\nPeak error against the reference (finer mesh):")
+    print(b.table(columns, table))
+    print("\nPeak error against the implicit run on the same mesh (the solver's error alone):")
+    print(b.table(columns, table_same_mesh))
+
+
+def plot(scene, rows, with_dissipation):
+    plt = b.pyplot()
+    if not plt:
+        return
+    panels = 2 if with_dissipation else 1
+    figure, axes = plt.subplots(1, panels, figsize=(6 * panels, 4.5), squeeze=False)
+    for axis, key, name in zip(axes[0], ("peak_error", "dissipation_error"),
+                               ("peak force error", "cohesive dissipation error")):
+        for solver, marker in (("implicit", "o"), ("explicit", "s")):
+            chosen = [row for row in rows if row["solver"] == solver]
+            axis.loglog([row["run_seconds"] for row in chosen], [max(row[key], 1e-9) for row in chosen],
+                        marker, linestyle="none", label=solver)
+            for row in chosen:
+                axis.annotate(row["label"].split(" ", 1)[1], (row["run_seconds"], max(row[key], 1e-9)),
+                              fontsize=6, xytext=(3, 3), textcoords="offset points")
+        for target in TARGETS:
+            axis.axhline(target, color="grey", linewidth=0.5, linestyle="--")
+        axis.set(xlabel="run wall time [s] (setup, steps, output)", ylabel=name + " vs the implicit reference",
+                 title="%s: %s" % (scene, name))
+        axis.grid(True, which="both", alpha=0.3)
+        axis.legend()
+    b.save_plot(plt, figure, "error_vs_run_time_%s.png" % scene)
+
+
+if __name__ == "__main__":
+    main()
