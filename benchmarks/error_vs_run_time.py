@@ -14,7 +14,7 @@ against the reference's, and for Mode I that of the cohesive dissipation at sepa
 against the reference's (the direct shear samples stop after the peak, at a point that
 depends on the run, so only the peak is compared there). Each run's peak is also compared
 with the implicit run on its own mesh with the smallest increments (`peak_error_same_mesh`):
-the solver's error without the mesh's.
+the solver's error without the mesh's (that implicit run itself is left out of the table).
 
 Writes results/error_vs_run_time.csv (every run), one PNG per scene
 (results/error_vs_run_time_<scene>.png, error against wall time, log-log, both solvers) and
@@ -102,7 +102,8 @@ def label(solver, cells, parameters):
 
 def fastest(rows, solver, target, error):
     """The fastest run of `solver` whose `error` is <= target, else (None, best run)."""
-    own = [row for row in rows if row["solver"] == solver]
+    own = [row for row in rows if row["solver"] == solver
+           and not (error == "peak_error_same_mesh" and row["is_mesh_reference"])]
     reaching = [row for row in own if row[error] <= target]
     if reaching:
         return min(reaching, key=lambda row: row["run_seconds"]), None
@@ -166,6 +167,8 @@ def main():
                             if other["solver"] == "implicit" and other["cells"] == row["cells"]]
                 finest = min(own_mesh, key=lambda other: float(other["parameters"].split()[1]))
                 row["peak_error_same_mesh"] = abs(row["peak_force"] - finest["peak_force"]) / finest["peak_force"]
+                # A mesh's own reference does not count as a run reaching an error against itself.
+                row["is_mesh_reference"] = row is finest
             rows += scene_rows
             table += table_rows(scene, scene_rows, "peak_error")
             table_same_mesh += table_rows(scene, scene_rows, "peak_error_same_mesh")
