@@ -9,7 +9,7 @@ energy balance W = E_elastic + E_interface + D_cohesive + D_friction + E_kinetic
 takes W from the history (a row every time step, the trapezoidal sum of grip force times
 grip displacement, as the scheme's own work), the other terms from its last row.
 
-- Undamped at 5 cm/s (the peak is reached after about 20 periods of the slowest mode, the
+- Undamped at 5 cm/s (the peak is reached after about 2 periods of the slowest mode, the
   velocity rising smoothly over the first): peak, dissipation and balance within 2 %, the
   kinetic energy bounded by the work put in at every row (0.9 x the critical step).
 - Local (CDEM) damping, alpha = 0.8, to just past the peak: the balance within 2 % with the
