@@ -40,7 +40,7 @@ $EndElements
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
 
 
-def make_mode_I_prm(output, geometry, measure, extra):
+def make_mode_I_prm(output, geometry, measure, extra=""):
     """A Mode-I tension prm: `geometry` entries go into subsection Geometry, `measure` entries
     into Path following/Two-point measure (with Control = two-point when there are any),
     `extra` lines at the top level."""
@@ -54,6 +54,7 @@ def make_mode_I_prm(output, geometry, measure, extra):
                   "  subsection Two-point measure"]
         lines += ["    set %s = %s" % item for item in measure.items()]
         lines += ["  end", "end"]
+    lines.append(extra)
     return "\n".join(lines) + "\n"
 
 
@@ -217,6 +218,16 @@ def main():
          ["Mesh/File"], "inverted.msh"),
         ("mesh: degenerate cell", dict(mesh=dict(mesh="degenerate.msh", interfaces="")),
          ["Mesh/File"], "degenerate.msh"),
+        # The explicit solver's inputs (Mode-I tension).
+        ("explicit without density",
+         dict(mode_I={}, extra="subsection Elastic material\n set Density = 0\nend\n"
+              "subsection Solver\n set Type = explicit\nend"), ["Density"], "0"),
+        ("local damping coefficient 1",
+         dict(mode_I={}, extra="subsection Solver\n set Type = explicit\n subsection Explicit\n"
+              "  set Damping coefficient = 1\n end\nend"), ["Damping coefficient"], "1"),
+        ("loading velocity 0",
+         dict(mode_I={}, extra="subsection Solver\n set Type = explicit\n subsection Explicit\n"
+              "  set Loading velocity = 0\n end\nend"), ["Loading velocity"], "0"),
     ]
 
     with tempfile.TemporaryDirectory(prefix="ljcz-bad-inputs-") as tmp:
