@@ -54,7 +54,8 @@ def check_plots(ljcz, plot, base_prm):
     with tempfile.TemporaryDirectory() as directory:
         name = os.path.splitext(os.path.basename(base_prm))[0]
         prm, output = lt.write_prm(base_prm, directory, name)
-        result = lt.run(ljcz, prm)
+        # Mesh files in a prm are relative to the repository root, where a user runs it.
+        result = lt.run(ljcz, prm, cwd=os.path.dirname(os.path.dirname(os.path.abspath(base_prm))))
         if not checks.check(result.returncode == 0, "%s runs (%s)" % (name, result.stderr[-300:])):
             return checks.report()
         drawn = subprocess.run([python, plot, output], capture_output=True, text=True, timeout=120)

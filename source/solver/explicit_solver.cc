@@ -52,11 +52,11 @@ ExplicitSolver<dim>::ExplicitSolver(DGModel<dim>           &model,
                                     const SolverParameters &parameters,
                                     const double            stop_force_fraction,
                                     const std::string      &output_directory,
-                                    const unsigned int      output_interval,
+                                    const OutputSchedule   &schedule,
+                                    const FieldEncoding    &encoding,
                                     const dealii::Timer    &run_clock)
-    : dg(model), parameters(parameters), stop_force_fraction(stop_force_fraction),
-      output_interval(output_interval), thickness(dim == 2 ? dg.description().thickness : 1.),
-      clock(run_clock),
+    : dg(model), parameters(parameters), stop_force_fraction(stop_force_fraction), frames(schedule),
+      thickness(dim == 2 ? dg.description().thickness : 1.), clock(run_clock),
       pcout(std::cout, dealii::Utilities::MPI::this_mpi_process(dg.communicator()) == 0),
       timers(dg.communicator(), pcout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times),
       history(output_directory + "/history.csv",
@@ -65,7 +65,7 @@ ExplicitSolver<dim>::ExplicitSolver(DGModel<dim>           &model,
               dg.communicator(),
               pcout,
               {"energy_kinetic", "dissipation_damping"}),
-      fields(dg, output_directory)
+      fields(dg, output_directory, encoding)
 {
   dealii::TimerOutput::Scope scope(timers, "setup (mass, time step)");
   for (VectorType *vector :
@@ -115,8 +115,8 @@ ExplicitSolver<dim>::ExplicitSolver(DGModel<dim>           &model,
     beta = 2. * parameters.damping_coefficient * frequencies.lowest;
   interface_area = dg.interface().totals(dg.communicator()).area;
   energy_floor   = 1e-12 *
-                 std::max(dg.cohesive_law().mode_I_fracture_energy(),
-                          dg.cohesive_law().mode_II_fracture_energy()) *
+                 std::max(dg.cohesive_law().nominal_inputs().mode_I_fracture_energy,
+                          dg.cohesive_law().nominal_inputs().mode_II_fracture_energy) *
                  interface_area;
 
   const double total_mass = mass.l1_norm();
@@ -159,6 +159,7 @@ ExplicitSolver<dim>::run_stage(const LoadStage &stage)
   const double start_load = loads[k];
   const double direction  = stage.target >= start_load ? 1. : -1.;
   stage_peak              = PeakRecord();
+  frames.start_stage();
   stage_start_dissipation = dissipation_cohesive;
   stage_start_time        = time;
   pcout << "Stage '" << stage.name << "' (explicit, " << scientific(parameters.loading_velocity, 3)
@@ -425,16 +426,27 @@ ExplicitSolver<dim>::record(const LoadStage &stage)
   pcout << line.str() << std::endl;
 
   ++n_rows;
-  if (output_interval > 0 && n_rows % output_interval == 0)
-    write_fields();
+  if (const auto frame = frames.frame_after({n_rows,
+                                             figures.force,
+                                             figures.crack_ratio,
+                                             std::abs(figures.force) >= stage_peak.force}))
+    write_frame(*frame);
 }
 
 template <int dim>
 void
 ExplicitSolver<dim>::write_fields()
 {
+  if (const auto frame = frames.final_frame())
+    write_frame(*frame);
+}
+
+template <int dim>
+void
+ExplicitSolver<dim>::write_frame(const unsigned int frame)
+{
   dealii::TimerOutput::Scope scope(timers, "output");
-  fields.write(n_outputs++, time, u_ghosted);
+  fields.write(frame, time, u_ghosted);
 }
 
 template <int dim>

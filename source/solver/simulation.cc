@@ -126,7 +126,8 @@ Simulation<dim>::run(const std::string                                          
                                  parameters.solver,
                                  parameters.path_following.stop_force_fraction,
                                  parameters.output_directory,
-                                 parameters.output_interval,
+                                 parameters.output_schedule,
+                                 parameters.field_encoding,
                                  clock);
       return run_stages(solver, scene, stages, figures);
     }

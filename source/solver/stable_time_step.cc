@@ -60,12 +60,12 @@ template <int dim>
 double
 stiffest_tangent(const CohesiveLaws::CohesiveLaw<dim> &law)
 {
-  const double                     reach = 2. * law.cutoff_opening();
-  const unsigned int               n     = 40;
-  const CohesiveLaws::History<dim> intact;
-  CohesiveLaws::History<dim>       trial;
-  CohesiveLaws::Response<dim>      response;
-  double                           stiffest = 0.;
+  const double                        reach = 2. * law.figures().cutoff_opening;
+  const unsigned int                  n     = 40;
+  const CohesiveLaws::PointState<dim> intact;
+  CohesiveLaws::PointState<dim>       trial;
+  CohesiveLaws::Response<dim>         response;
+  double                              stiffest = 0.;
   for (unsigned int i = 0; i <= n; ++i)
     for (unsigned int j = 0; j <= n; ++j)
       {
@@ -159,7 +159,7 @@ estimate_frequencies(DGModel<dim> &model, const typename DGModel<dim>::VectorTyp
   const CohesiveLaws::CohesiveLaw<dim> &law = model.cohesive_law();
   estimate.interface_stiffness              = stiffest_tangent(law);
   estimate.interface_factor =
-      std::max(1., estimate.interface_stiffness / law.initial_normal_stiffness());
+      std::max(1., estimate.interface_stiffness / law.figures().initial_normal_stiffness);
   dealii::TrilinosWrappers::SparseMatrix stiffest;
   stiffest.reinit(model.bulk_matrix());
   stiffest.copy_from(model.bulk_matrix());

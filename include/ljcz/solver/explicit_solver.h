@@ -5,6 +5,7 @@
 #include <ljcz/model/dg_model.h>
 #include <ljcz/output/field_output.h>
 #include <ljcz/output/history_recorder.h>
+#include <ljcz/output/output_schedule.h>
 #include <ljcz/solver/load_stage.h>
 #include <ljcz/solver/solver_parameters.h>
 #include <ljcz/solver/stable_time_step.h>
@@ -47,14 +48,15 @@ public:
                  const SolverParameters &parameters,
                  double                  stop_force_fraction,
                  const std::string      &output_directory,
-                 unsigned int            output_interval,
+                 const OutputSchedule   &schedule,
+                 const FieldEncoding    &encoding,
                  const dealii::Timer    &run_clock);
 
   /// Drive one stage; false when the run had to stop (message() says why).
   bool
   run_stage(const LoadStage &stage);
 
-  /// Write the fields of the current state (also called at the end of a run).
+  /// Write the fields of the final state unless its row already has them.
   void
   write_fields();
 
@@ -132,10 +134,14 @@ private:
   void
   record(const LoadStage &stage);
 
+  /// Write the fields of the current state as frame `frame`.
+  void
+  write_frame(unsigned int frame);
+
   DGModel<dim>          &dg;
   const SolverParameters parameters;
   const double           stop_force_fraction;
-  const unsigned int     output_interval;
+  OutputSchedule         frames;
   const double           thickness;
 
   const dealii::Timer        &clock;
@@ -180,9 +186,8 @@ private:
   unsigned int last_recorded_step = 0;
 
   PeakRecord   stage_peak;
-  unsigned int n_steps   = 0;
-  unsigned int n_rows    = 0;
-  unsigned int n_outputs = 0;
+  unsigned int n_steps = 0;
+  unsigned int n_rows  = 0;
   std::string  stop_message;
 
   HistoryRecorder  history;
