@@ -5,7 +5,7 @@
 
 /**
  * The dimensionless Lennard-Jones functions behind the LJ cohesive law
- * (eps0 = r0 = 1), as in ../shared/spec/lj-cohesive-law.md sections 1-4.
+ * (eps0 = r0 = 1), as in doc/lj-cohesive-law.md.
  * Written so that no branch loses digits to cancellation near the rest
  * state: the shear functions are factored through rho^6 - r_e^6 = y^2 P(rho).
  */
