@@ -10,7 +10,7 @@ namespace ljcz
 namespace
 {
 // About 20 frames for a softening curve such as Mode I's (measured on the shipped
-// scenes: 17 for mode_I.prm, 38 for mode_II.prm's 241 steps).
+// scenes: 20 for mode_I.prm, 39 for mode_II.prm).
 const char *const default_force_change       = "0.1";
 const char *const default_crack_ratio_change = "0.05";
 } // namespace
