@@ -1,3 +1,4 @@
+#include <ljcz/output/run_summary.h>
 #include <ljcz/solver/quasi_static_solver.h>
 
 #include <deal.II/base/mpi.h>
@@ -625,41 +626,17 @@ template <int dim, class VectorType>
 JsonObject
 QuasiStaticSolver<dim, VectorType>::summary(const std::string &scene, const bool converged) const
 {
-  const InterfaceTotals totals  = dg.interface().totals(dg.communicator());
-  const double          balance = std::abs(figures.work_external - figures.energy_accounted()) /
+  const double balance = std::abs(figures.work_external - figures.energy_accounted()) /
                          std::max(std::abs(figures.work_external), 1e-300);
 
-  JsonObject json;
-  json.add("scene", scene)
-      .add("converged", converged)
-      .add("message", stop_message)
-      .add("peak_force", stage_peak.force)
-      .add("displacement_at_peak", stage_peak.displacement)
-      .add("peak_traction", totals.area > 0. ? stage_peak.force / (totals.area * thickness) : 0.)
-      .add("dissipation_cohesive", figures.dissipation_cohesive)
-      .add("dissipation_friction", figures.dissipation_friction)
-      .add("work_external", figures.work_external)
-      .add("energy_elastic", figures.energy_elastic)
-      .add("energy_interface", figures.energy_interface)
-      .add("energy_balance_error", balance)
-      .add("crack_ratio", figures.crack_ratio)
-      .add("steps", n_steps)
-      .add("newton_iterations", n_iterations)
-      .add("wall_seconds", clock.wall_time())
-      .add("n_dofs", static_cast<unsigned long>(dg.dof_handler().n_dofs()))
-      .add("n_cells",
-           static_cast<unsigned long>(dg.dof_handler().get_triangulation().n_global_active_cells()))
-      .add("n_cohesive_faces",
-           dealii::Utilities::MPI::sum(dg.interface().n_faces(), dg.communicator()))
-      .add("n_bonded_faces", dg.n_bonded_faces())
-      .add("cohesive_area", totals.area * thickness)
-      .add("mpi_ranks", dealii::Utilities::MPI::n_mpi_processes(dg.communicator()));
+  JsonObject json = run_summary(dg,
+                                scene,
+                                {converged, stop_message, n_steps, n_iterations, clock.wall_time()},
+                                figures,
+                                stage_peak,
+                                balance);
 
-  JsonObject timing;
-  for (const auto &[section, seconds] :
-       timers.get_summary_data(dealii::TimerOutput::total_wall_time))
-    timing.add(section, seconds);
-  json.add("timings", timing);
+  json.add("timings", timings(timers));
   return json;
 }
 
