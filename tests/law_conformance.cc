@@ -25,6 +25,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include "law_probes.h"
 #include "numerics.h"
 #include "test_tools.h"
 
@@ -262,15 +263,7 @@ jump_of(const double dn, const Tensor<1, dim> &slip)
   return jump;
 }
 
-template <int dim>
-Response<dim>
-evaluate(const CohesiveLaw<dim> &law, const Tensor<1, dim> &jump, const PointState<dim> &old)
-{
-  PointState<dim> trial;
-  Response<dim>   response;
-  law.evaluate(jump, old, trial, response);
-  return response;
-}
+using test::evaluate;
 
 /// The state after committing each jump of `path` in turn.
 template <int dim>
@@ -662,53 +655,25 @@ check_finite(const std::string &name, const CohesiveLaw<dim> &law)
 // ---------------------------------------------------------------------------------------
 // 4. Energy.
 
-template <int dim> struct PathResult
-{
-  double          work   = 0.;           ///< path work by quadrature, segment-committed states
-  double          stored = 0.;           ///< stored energy at the end
-  PointState<dim> state;                 ///< committed at the end
-  double          largest_decrease = 0.; ///< of the dissipation between substeps of a walk
-};
-
+/// The largest decrease of the reported dissipation between substeps of a walk along
+/// `corners` (1000 per segment): it never decreases.
 template <int dim>
-PathResult<dim>
-run_path(const CohesiveLaw<dim>            &law,
-         const std::vector<Tensor<1, dim>> &corners,
-         const double                       energy)
+double
+largest_dissipation_decrease(const CohesiveLaw<dim>            &law,
+                             const std::vector<Tensor<1, dim>> &corners)
 {
-  PathResult<dim> result;
-  PointState<dim> committed, trial;
+  PointState<dim> walk, trial;
   Response<dim>   response;
-  for (unsigned int k = 0; k + 1 < corners.size(); ++k)
-    {
-      // Each segment is monotone: the state committed at its start is exact along it.
-      const Tensor<1, dim> a = corners[k], step = corners[k + 1] - corners[k];
-      result.work += test::integrate(
-                         [&](const double t) {
-                           law.evaluate(a + t * step, committed, trial, response);
-                           return response.traction * step;
-                         },
-                         0.,
-                         1.,
-                         1e-13 * energy)
-                         .value;
-      law.evaluate(corners[k + 1], committed, trial, response);
-      committed = trial;
-    }
-  result.stored = response.stored_energy;
-  result.state  = committed;
-
-  PointState<dim> walk;
+  double          largest = 0.;
   for (unsigned int k = 0; k + 1 < corners.size(); ++k)
     for (unsigned int i = 1; i <= 1000; ++i)
       {
         law.evaluate(
             corners[k] + (i / 1000.) * (corners[k + 1] - corners[k]), walk, trial, response);
-        result.largest_decrease = std::max(result.largest_decrease,
-                                           walk.dissipation_cohesive - trial.dissipation_cohesive);
-        walk                    = trial;
+        largest = std::max(largest, walk.dissipation_cohesive - trial.dissipation_cohesive);
+        walk    = trial;
       }
-  return result;
+  return largest;
 }
 
 template <int dim>
@@ -731,7 +696,7 @@ check_energy(const std::string &name, const CohesiveLaw<dim> &law)
            {"opening, then slip",
             {zero, 0.6 * a * n, 0.6 * a * n + 0.7 * b * t, 0.7 * b * t, zero}}})
     {
-      const PathResult<dim> r = run_path<dim>(law, loop, G_I);
+      const test::PathResult<dim> r = test::run_path<dim>(law, loop, G_I);
       std::printf("%-40s %dD loop (%s): work %.3e, dissipation %g, stored at the end %.3e J/m^2\n",
                   name.c_str(),
                   dim,
@@ -753,8 +718,9 @@ check_energy(const std::string &name, const CohesiveLaw<dim> &law)
            {"Mode I", n, F.peak_opening, F.cutoff_opening, G_I},
            {"Mode II", t, F.peak_slip, F.cutoff_slip, G_II}})
     {
-      const PathResult<dim> r =
-          run_path<dim>(law, {zero, 3. * peak * direction, zero, 1.5 * cutoff * direction}, G);
+      const std::vector<Tensor<1, dim>> path = {
+          zero, 3. * peak * direction, zero, 1.5 * cutoff * direction};
+      const test::PathResult<dim> r = test::run_path<dim>(law, path, G);
       std::printf("%-40s %dD %s: dissipation/G - 1 = %9.2e, (work - stored)/G - 1 = %9.2e\n",
                   name.c_str(),
                   dim,
@@ -763,8 +729,9 @@ check_energy(const std::string &name, const CohesiveLaw<dim> &law)
                   (r.work - r.stored) / G - 1.);
       CHECK_MSG(r.state.broken, name + ": " + what + " breaks");
       CHECK_REL(r.state.dissipation_cohesive, G, 1e-6);
-      CHECK_REL(r.work - r.stored, G, 1e-6);   // quadrature error <= 4e-13 G
-      CHECK_LE(r.largest_decrease, 1e-14 * G); // round-off of the reported value ~1e-16 G
+      CHECK_REL(r.work - r.stored, G, 1e-6); // quadrature error <= 4e-13 G
+      // Round-off of the reported value ~1e-16 G.
+      CHECK_LE(largest_dissipation_decrease(law, path), 1e-14 * G);
     }
 }
 

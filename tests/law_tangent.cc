@@ -15,6 +15,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include "law_probes.h"
 #include "numerics.h"
 #include "test_tools.h"
 
@@ -91,15 +92,7 @@ tangent_direction(Random &random)
   return u;
 }
 
-template <int dim>
-Response<dim>
-evaluate(const CohesiveLaw<dim> &law, const Tensor<1, dim> &jump, const PointState<dim> &old)
-{
-  PointState<dim> trial;
-  Response<dim>   response;
-  law.evaluate(jump, old, trial, response);
-  return response;
-}
+using test::evaluate;
 
 /**
  * Random states of one law. Normal kinds: 0 pre-peak, 1 softening, 2 secant unloading,

@@ -18,6 +18,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include "law_probes.h"
 #include "numerics.h"
 #include "test_tools.h"
 
@@ -33,43 +34,8 @@ namespace
 {
 constexpr double angle = 0.6; // oblique slip direction in the 3D tangent plane
 
-template <int dim> struct PathResult
-{
-  double          work   = 0.; ///< path work by quadrature, segment-committed states
-  double          stored = 0.; ///< stored energy at the end
-  PointState<dim> state;       ///< committed at the end
-};
-
-template <int dim>
-PathResult<dim>
-run_path(const CohesiveLaw<dim>            &law,
-         const std::vector<Tensor<1, dim>> &corners,
-         const double                       energy_scale)
-{
-  PathResult<dim> result;
-  PointState<dim> committed, trial;
-  Response<dim>   response;
-  for (unsigned int k = 0; k + 1 < corners.size(); ++k)
-    {
-      const Tensor<1, dim> a = corners[k], step = corners[k + 1] - corners[k];
-      // Quadrature converged to 1e-13 of the energy scale per segment (kinks, jumps bisected).
-      result.work += test::integrate(
-                         [&](const double t) {
-                           law.evaluate(a + t * step, committed, trial, response);
-                           return response.traction * step;
-                         },
-                         0.,
-                         1.,
-                         1e-13 * energy_scale)
-                         .value;
-      law.evaluate(corners[k + 1], committed, trial, response);
-      committed = trial;
-    }
-  law.evaluate(corners.back(), committed, trial, response);
-  result.stored = response.stored_energy;
-  result.state  = committed;
-  return result;
-}
+using test::PathResult;
+using test::run_path;
 
 /**
  * Second law for one cycle 0 -> factor x peak -> 0: the work put in can never be
