@@ -405,7 +405,7 @@ QuasiStaticSolver<dim, VectorType>::review(const LoadStage &stage,
   // the release.
   if (converged && mode == StepMode::dissipation)
     {
-      const double dissipated = trial_dissipation();
+      const double dissipated = step_energies().dissipated;
       const double largest    = control.largest_release(work_scale());
       if (dissipated > (1. + stepping.energy_tolerance) * largest && !energy_consistent(true))
         {
@@ -536,18 +536,28 @@ QuasiStaticSolver<dim, VectorType>::work_scale() const
 }
 
 template <int dim, class VectorType>
+typename QuasiStaticSolver<dim, VectorType>::StepEnergies
+QuasiStaticSolver<dim, VectorType>::step_energies() const
+{
+  const InterfaceTotals totals = dg.interface().totals(dg.communicator());
+  StepEnergies          step;
+  step.work             = ledger.step_work(loads, current_conjugates());
+  step.interface_stored = totals.stored_energy * thickness - figures.energy_interface;
+  step.dissipated       = (totals.dissipation_cohesive + totals.dissipation_friction) * thickness -
+                    (figures.dissipation_cohesive + figures.dissipation_friction);
+  step.change = system.elastic_energy() * thickness - figures.energy_elastic +
+                step.interface_stored + step.dissipated;
+  return step;
+}
+
+template <int dim, class VectorType>
 bool
 QuasiStaticSolver<dim, VectorType>::energy_consistent(const bool of_dissipation) const
 {
-  const double          work   = ledger.step_work(loads, current_conjugates());
-  const InterfaceTotals totals = dg.interface().totals(dg.communicator());
-  const double          after  = (system.elastic_energy() + totals.stored_energy +
-                        totals.dissipation_cohesive + totals.dissipation_friction) *
-                       thickness;
-  const double change = after - figures.energy_accounted();
-  const double scale =
-      of_dissipation ? std::abs(trial_dissipation()) : std::max(std::abs(work), std::abs(change));
-  return std::abs(work - change) <=
+  const StepEnergies step  = step_energies();
+  const double       scale = of_dissipation ? std::abs(step.dissipated)
+                                            : std::max(std::abs(step.work), std::abs(step.change));
+  return std::abs(step.work - step.change) <=
          stepping.energy_tolerance * scale + 1e-6 * control.fracture_energy_scale();
 }
 
@@ -555,19 +565,11 @@ template <int dim, class VectorType>
 bool
 QuasiStaticSolver<dim, VectorType>::balanced()
 {
-  const double          work   = ledger.step_work(loads, current_conjugates());
-  const InterfaceTotals totals = dg.interface().totals(dg.communicator());
-  const double          bulk   = (system.elastic_energy() - figures.energy_elastic / thickness);
-  const double          interface_change =
-      (totals.stored_energy + totals.dissipation_cohesive + totals.dissipation_friction) *
-          thickness -
-      (figures.energy_interface + figures.dissipation_cohesive + figures.dissipation_friction);
-  const double interface_share =
-      std::abs(totals.stored_energy * thickness - figures.energy_interface) +
-      std::abs(interface_change - (totals.stored_energy * thickness - figures.energy_interface));
-  const double imbalance = std::abs(work - bulk * thickness - interface_change);
+  const StepEnergies step      = step_energies();
+  const double       imbalance = std::abs(step.work - step.change);
   if (imbalance <=
-      stepping.balance_tolerance * interface_share + 1e-6 * control.fracture_energy_scale())
+      stepping.balance_tolerance * (std::abs(step.interface_stored) + std::abs(step.dissipated)) +
+          1e-6 * control.fracture_energy_scale())
     return true;
   // Along a smooth path halving the step divides the trapezoidal error by about eight;
   // where it does not even halve it, the step holds a jump no step is short enough for
@@ -594,15 +596,6 @@ QuasiStaticSolver<dim, VectorType>::trial_force(const LoadStage &stage) const
   return (dg.is_displacement_load(stage.load) ? system.conjugate(stage.load)
                                               : loads[stage.load] * dg.traction_area(stage.load)) *
          thickness;
-}
-
-template <int dim, class VectorType>
-double
-QuasiStaticSolver<dim, VectorType>::trial_dissipation() const
-{
-  const InterfaceTotals totals = dg.interface().totals(dg.communicator());
-  return (totals.dissipation_cohesive + totals.dissipation_friction) * thickness -
-         (figures.dissipation_cohesive + figures.dissipation_friction);
 }
 
 template <int dim, class VectorType>

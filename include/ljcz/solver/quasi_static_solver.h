@@ -145,6 +145,20 @@ private:
   void
   write_frame(unsigned int frame);
 
+  /// The energies of the step just computed, from the last converged state (per the
+  /// thickness like the figures).
+  struct StepEnergies
+  {
+    /// Trapezoidal external work.
+    double work = 0.;
+    /// Change of the interface's stored energy, and what the faces dissipated.
+    double interface_stored = 0., dissipated = 0.;
+    /// Change of everything stored and dissipated, bulk included.
+    double change = 0.;
+  };
+  StepEnergies
+  step_energies() const;
+
   /// Does the trapezoidal work of the step just computed match the change of stored and
   /// dissipated energy (Path following/Energy tolerance of the larger of the two, or of
   /// the step's dissipation if `of_dissipation`)?
@@ -167,11 +181,6 @@ private:
   /// The force column of the state just computed (not yet committed).
   double
   trial_force(const LoadStage &stage) const;
-
-  /// The energy the state just computed dissipated since the last converged one
-  /// (cohesive and friction; per the thickness like the figures).
-  double
-  trial_dissipation() const;
 
   /// The conjugates of the last evaluation.
   std::vector<double>
