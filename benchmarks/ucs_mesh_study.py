@@ -68,7 +68,7 @@ def run(size, args, directory, shear_strength=None):
     stress = [f / AREA for f in column("platen_force")]
     strain = [u / HEIGHT for u in column("platen_displacement")]
     k = max(range(len(rows)), key=lambda i: stress[i])
-    direct = re.search(r"Sparse direct: (\d+) factorisations, (\S+) s; cohesive faces (\S+) s", stdout)
+    direct = re.search(r"Sparse system: (\d+) factorisations, (\S+) s; cohesive faces (\S+) s", stdout)
     factorisations, factorisation_seconds, face_seconds = (
         (int(direct.group(1)), float(direct.group(2)), float(direct.group(3))) if direct else (0, 0., 0.))
     first = next(i for i in range(len(rows)) if strain[i] > 0.)

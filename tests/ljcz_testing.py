@@ -73,12 +73,12 @@ class Checks:
         return 1 if self.failures else 0
 
 
-def largest_relative_difference(header, first, second):
-    """Over every history column but wall_seconds: the largest |difference| between two runs'
-    rows, relative to the column's largest magnitude in `first`; with that column's name."""
+def largest_relative_difference(header, first, second, ignore=("wall_seconds",)):
+    """Over every history column but those in `ignore`: the largest |difference| between two
+    runs' rows, relative to the column's largest magnitude in `first`; with that column's name."""
     worst, where = 0., ""
     for column, name in enumerate(header):
-        if name == "wall_seconds":
+        if name in ignore:
             continue
         scale = max(abs(row[column]) for row in first) or 1.
         difference = max(abs(x[column] - y[column]) for x, y in zip(first, second)) / scale

@@ -12,7 +12,8 @@ its peak on 1 and on 2 MPI ranks:
   recomputed when the law or the inputs change on purpose: the mesh is too coarse for the
   figure to mean anything against the experiment, the check catches unintended changes);
 - 2 ranks equal 1 rank up to the peak (the parallel run stops there): every history
-  column within 1e-8 of its largest value (the Newton tolerance), the same steps.
+  column within 1e-8 of its largest value (100 times the prm's Newton tolerance), the same
+  steps, each within one Newton iteration.
 
 Cost: about 75 s of CPU for the serial run and 2 x 60 s for the parallel one (measured on a
 shared machine: 80 steps to the peak, 7 Newton iterations a step, a MUMPS factorisation per
@@ -78,9 +79,18 @@ def main():
                          "peak %.5g Pa against the reference %.5g Pa (limit 5 %%)" % (peak, REFERENCE_PEAK))
         _, header2, rows2 = results[2]
         if checks.check(len(rows2) == k + 1, "2 ranks reach the peak row (%d rows)" % len(rows2)):
-            worst, where = t.largest_relative_difference(header, rows[:k + 1], rows2[:k + 1])
+            worst, where = t.largest_relative_difference(header, rows[:k + 1], rows2[:k + 1],
+                                                         ("wall_seconds", "newton_iterations"))
             checks.check(worst <= TOLERANCE, "2 ranks vs 1 up to the peak: %.2e (%s; limit %g)"
                          % (worst, where, TOLERANCE))
+            # A count, not a figure: where faces switch between stick and slip, the last
+            # iterate of a step lands on either side of the residual tolerance depending on
+            # rounding (the peak step took 5 iterations on one rank and 6 on two, every
+            # figure equal to 2e-9), so a step may take one iteration more or less.
+            iterations = [t.column(header, r[:k + 1], "newton_iterations") for r in (rows, rows2)]
+            spread = max(abs(a - b) for a, b in zip(*iterations))
+            checks.check(spread <= 1, "Newton iterations per step on 2 ranks within one of 1 rank's "
+                         "(largest difference %d)" % spread)
     return checks.report()
 
 

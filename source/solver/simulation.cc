@@ -182,13 +182,13 @@ Simulation<dim>::drive(System                                                   
                                                              clock);
   solver.use_checkpoints(checkpoints);
   const unsigned int first_stage = resumed_state.empty() ? 0 : solver.resume(resumed_state);
-  const bool finished = run_stages(solver, scene, stages, figures, first_stage);
+  const bool         finished    = run_stages(solver, scene, stages, figures, first_stage);
   if constexpr (std::is_same_v<System, SparseSystem<dim>>)
     {
-      const typename SparseSystem<dim>::Seconds &spent = system.seconds();
+      const TangentSolver::Statistics &spent = system.linear_statistics();
       solver.out() << "Sparse system: " << spent.factorisations << " factorisations, "
-                   << spent.factorisation << " s; cohesive faces " << spent.cohesive_faces
-                   << " s (rank 0)" << std::endl;
+                   << spent.factorisation_seconds << " s; cohesive faces "
+                   << system.cohesive_face_seconds() << " s (rank 0)" << std::endl;
     }
   return finished;
 }

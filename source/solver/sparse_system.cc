@@ -118,7 +118,7 @@ SparseSystem<dim>::evaluate(const VectorType          &x,
                               tangent.add(dofs, local_tangent);
                           });
   cohesive_force.compress(dealii::VectorOperation::add);
-  spent.cohesive_faces += clock.wall_time();
+  face_seconds += clock.wall_time();
 
   bulk_force();
   internal_force += cohesive_force;
@@ -172,10 +172,7 @@ SparseSystem<dim>::evaluate(const VectorType          &x,
           q[k].compress(dealii::VectorOperation::insert);
         }
       tangent.clear_rows(prescribed_rows, 1.);
-      clock.restart();
       tangent_solver->initialize(tangent);
-      spent.factorisation += clock.wall_time();
-      ++spent.factorisations;
     }
 }
 

@@ -1,8 +1,11 @@
 #include <ljcz/solver/tangent_solver.h>
 
+#include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/component_mask.h>
 #include <deal.II/lac/solver_gmres.h>
+
+#include <Amesos.h>
 
 #include <iomanip>
 #include <sstream>
@@ -17,43 +20,86 @@ DirectTangentSolver::DirectTangentSolver(const std::string &amesos_solver)
 void
 DirectTangentSolver::initialize(const dealii::TrilinosWrappers::SparseMatrix &tangent)
 {
-  direct = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
-      control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, solver_name));
-  direct->initialize(tangent);
+  matrix          = &tangent;
+  factors_current = false;
+}
+
+void
+DirectTangentSolver::factorise()
+{
+  dealii::Timer           clock;
+  const Epetra_CrsMatrix &epetra = matrix->trilinos_matrix();
+  // The tangent keeps its Epetra matrix and pattern from one Newton iteration to the
+  // next (its values are copied in place), so one ordering serves the whole run.
+  if (&epetra != analysed)
+    {
+      problem.SetOperator(const_cast<Epetra_CrsMatrix *>(&epetra));
+      Amesos factory;
+      amesos.reset(factory.Create(solver_name.c_str(), problem));
+      AssertThrow(amesos != nullptr,
+                  dealii::ExcMessage("Linear solver/Direct solver = " + solver_name +
+                                     " is not available in this Trilinos"));
+      AssertThrow(amesos->SymbolicFactorization() == 0,
+                  dealii::ExcMessage("the symbolic factorisation of the tangent failed (" +
+                                     solver_name + ")"));
+      analysed = &epetra;
+    }
+  AssertThrow(
+      amesos->NumericFactorization() == 0,
+      dealii::ExcMessage("the numeric factorisation of the tangent failed (" + solver_name + ")"));
+  factors_current = true;
+  ++spent.factorisations;
+  spent.factorisation_seconds += clock.wall_time();
 }
 
 bool
 DirectTangentSolver::solve(const VectorType &rhs, VectorType &solution)
 {
-  direct->solve(solution, rhs);
+  if (!factors_current)
+    factorise();
+  problem.SetLHS(&solution.trilinos_vector());
+  problem.SetRHS(const_cast<Epetra_MultiVector *>(
+      static_cast<const Epetra_MultiVector *>(&rhs.trilinos_vector())));
+  AssertThrow(amesos->Solve() == 0,
+              dealii::ExcMessage("the direct solve with the factorised tangent failed (" +
+                                 solver_name + ")"));
   return true;
 }
 
 template <int dim>
-IterativeTangentSolver<dim>::IterativeTangentSolver(const dealii::DoFHandler<dim>    &dof_handler,
-                                                    const LinearSolverParameters &parameters)
-    : tolerance(parameters.iterative_tolerance)
-    , max_iterations(parameters.max_linear_iterations)
+IterativeTangentSolver<dim>::IterativeTangentSolver(const dealii::DoFHandler<dim> &dof_handler,
+                                                    const LinearSolverParameters  &parameters)
+    : tolerance(parameters.iterative_tolerance), max_iterations(parameters.max_linear_iterations)
 {
-  dealii::DoFTools::extract_constant_modes(dof_handler,
-                                           dealii::ComponentMask(dim, true),
-                                           constant_modes);
+  dealii::DoFTools::extract_constant_modes(
+      dof_handler, dealii::ComponentMask(dim, true), constant_modes);
 }
 
 template <int dim>
 void
 IterativeTangentSolver<dim>::initialize(const dealii::TrilinosWrappers::SparseMatrix &tangent)
 {
-  matrix = &tangent;
+  matrix            = &tangent;
+  multigrid_current = false;
+}
+
+template <int dim>
+void
+IterativeTangentSolver<dim>::set_up_multigrid()
+{
   dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
-  data.elliptic              = true;
-  data.constant_modes        = constant_modes;
+  data.elliptic       = true;
+  data.constant_modes = constant_modes;
   // Four Chebyshev sweeps: the fastest of the settings tried on a 3D tetrahedral block
   // (17 652 dofs: 139-208 GMRES iterations to 1e-10, against 228-324 with two sweeps;
   // ILU smoothing and aggregation thresholds 1e-4 to 0.1 were no faster).
   data.smoother_sweeps       = 4;
   data.aggregation_threshold = 1e-4;
-  amg.initialize(tangent, data);
+  dealii::Timer clock;
+  amg.initialize(*matrix, data);
+  multigrid_current = true;
+  ++spent.factorisations;
+  spent.factorisation_seconds += clock.wall_time();
 }
 
 template <int dim>
@@ -64,9 +110,11 @@ IterativeTangentSolver<dim>::solve(const VectorType &rhs, VectorType &solution)
   // the linear solve only has to be accurate enough not to slow it down. Right
   // preconditioning, so that the tolerance applies to the true residual, not to the
   // preconditioned one (whose scale the AMG sets).
+  if (!multigrid_current)
+    set_up_multigrid();
   dealii::SolverControl           control(max_iterations, tolerance * rhs.l2_norm());
-  dealii::SolverGMRES<VectorType> gmres(
-      control, dealii::SolverGMRES<VectorType>::AdditionalData(100, true));
+  dealii::SolverGMRES<VectorType> gmres(control,
+                                        dealii::SolverGMRES<VectorType>::AdditionalData(100, true));
   solution = 0.;
   try
     {

@@ -34,7 +34,8 @@ public:
   initialize_vector(VectorType &vector) const = 0;
 
   /// Evaluate the residual (and conjugate forces, energies) at (x, loads); with the
-  /// tangent also assemble and factorise it and compute the load derivatives.
+  /// tangent also assemble it (and factorise it, unless factorises_on_demand()) and
+  /// compute the load derivatives.
   virtual void
   evaluate(const VectorType &x, const std::vector<double> &loads, bool with_tangent) = 0;
 
@@ -43,6 +44,14 @@ public:
   /// iteration then fails.
   virtual bool
   solve(const VectorType &rhs, VectorType &solution) = 0;
+
+  /// Does evaluate() with tangent only assemble it, the factorisation waiting for the
+  /// first solve? Then a tangent that is never solved with costs an assembly only.
+  virtual bool
+  factorises_on_demand() const
+  {
+    return false;
+  }
 
   /// Why the last failed solve failed, naming the entries to change.
   virtual std::string

@@ -36,6 +36,13 @@ public:
   bool
   solve(const VectorType &rhs, VectorType &solution) override;
 
+  /// The tangent solver sets itself up at the first solve with a tangent.
+  bool
+  factorises_on_demand() const override
+  {
+    return true;
+  }
+
   std::string
   linear_failure() const override;
 
@@ -63,19 +70,18 @@ public:
   const dealii::TrilinosWrappers::SparseMatrix &
   tangent_matrix() const;
 
-  /// Where evaluate() spent its time so far: wall seconds of the cohesive faces (laws and
-  /// their local matrices), of the factorisations, and how many factorisations.
-  struct Seconds
+  /// Wall seconds spent so far on the cohesive faces (laws and their local matrices).
+  double
+  cohesive_face_seconds() const
   {
-    double       cohesive_faces = 0.;
-    double       factorisation  = 0.;
-    unsigned int factorisations = 0;
-  };
+    return face_seconds;
+  }
 
-  const Seconds &
-  seconds() const
+  /// What the linear solves cost so far.
+  const TangentSolver::Statistics &
+  linear_statistics() const
   {
-    return spent;
+    return tangent_solver->statistics();
   }
 
 private:
@@ -101,10 +107,10 @@ private:
   std::vector<double>     column_values;
   std::vector<VectorType> lifts_ghosted;
 
-  std::vector<dealii::types::global_dof_index>            prescribed_rows;
-  dealii::TrilinosWrappers::SparseMatrix tangent;
-  std::unique_ptr<TangentSolver>         tangent_solver;
-  Seconds                                spent;
+  std::vector<dealii::types::global_dof_index> prescribed_rows;
+  dealii::TrilinosWrappers::SparseMatrix       tangent;
+  std::unique_ptr<TangentSolver>               tangent_solver;
+  double                                       face_seconds = 0.;
 };
 } // namespace ljcz
 

@@ -4,11 +4,12 @@
 #include <ljcz/solver/solver_parameters.h>
 
 #include <deal.II/dofs/dof_handler.h>
-#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
+
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
 
 #include <memory>
 #include <string>
@@ -17,13 +18,23 @@
 namespace ljcz
 {
 /**
- * The linear solve of the sparse strategy: the whole tangent, set up once per Newton
- * iteration (initialize) and applied to every right-hand side of that iteration.
+ * The linear solve of the sparse strategy: the whole tangent, handed over once per Newton
+ * iteration (initialize) and applied to every right-hand side of that iteration. The
+ * factorisation or preconditioner is set up at the first solve, so a tangent that is
+ * never solved with costs nothing here.
  */
 class TangentSolver
 {
 public:
   using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+  /// What the set-ups cost so far: factorisations (direct) or multigrid set-ups
+  /// (iterative), and their wall seconds on this rank.
+  struct Statistics
+  {
+    unsigned int factorisations        = 0;
+    double       factorisation_seconds = 0.;
+  };
 
   virtual ~TangentSolver() = default;
 
@@ -41,11 +52,22 @@ public:
     return failure_message;
   }
 
+  const Statistics &
+  statistics() const
+  {
+    return spent;
+  }
+
 protected:
   std::string failure_message;
+  Statistics  spent;
 };
 
-/// A sparse direct factorisation (Trilinos Amesos: MUMPS, KLU or LAPACK).
+/**
+ * A sparse direct factorisation (Trilinos Amesos: MUMPS, KLU or LAPACK). The symbolic
+ * analysis (ordering) is done once per sparsity pattern, and the numeric factorisation
+ * at the first solve with a tangent.
+ */
 class DirectTangentSolver : public TangentSolver
 {
 public:
@@ -58,9 +80,16 @@ public:
   solve(const VectorType &rhs, VectorType &solution) override;
 
 private:
-  std::string                                             solver_name;
-  dealii::SolverControl                                   control;
-  std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct;
+  void
+  factorise();
+
+  std::string                                   solver_name;
+  const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
+  Epetra_LinearProblem                          problem;
+  std::unique_ptr<Amesos_BaseSolver>            amesos;
+  /// The matrix whose pattern was analysed, and whether the factors are of its values now.
+  const Epetra_CrsMatrix *analysed        = nullptr;
+  bool                    factors_current = false;
 };
 
 /**
@@ -70,12 +99,11 @@ private:
  * where the condensed strategy does not apply and a direct factorisation of a 3D
  * tangent grows with the fill-in.
  */
-template <int dim>
-class IterativeTangentSolver : public TangentSolver
+template <int dim> class IterativeTangentSolver : public TangentSolver
 {
 public:
-  IterativeTangentSolver(const dealii::DoFHandler<dim>    &dof_handler,
-                         const LinearSolverParameters &parameters);
+  IterativeTangentSolver(const dealii::DoFHandler<dim> &dof_handler,
+                         const LinearSolverParameters  &parameters);
 
   void
   initialize(const dealii::TrilinosWrappers::SparseMatrix &tangent) override;
@@ -84,11 +112,16 @@ public:
   solve(const VectorType &rhs, VectorType &solution) override;
 
 private:
+  void
+  set_up_multigrid();
+
   const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
-  double                                        tolerance;
-  unsigned int                                  max_iterations;
-  std::vector<std::vector<bool>>                constant_modes;
-  dealii::TrilinosWrappers::PreconditionAMG     amg;
+  /// Is the multigrid hierarchy that of the matrix's current values?
+  bool                                      multigrid_current = false;
+  double                                    tolerance;
+  unsigned int                              max_iterations;
+  std::vector<std::vector<bool>>            constant_modes;
+  dealii::TrilinosWrappers::PreconditionAMG amg;
 };
 
 /// The solver the prm's Linear solver entries choose for the sparse strategy.
