@@ -18,7 +18,13 @@ References, all from the prm's inputs, the mesh file and the history's own colum
   follows the softening), and the dissipation lies between G_I x the broken area and
   G_I x the whole ligament (a point that broke dissipated G_I; one that softened, less),
   the run taken on to where part of the ligament has broken;
-- the process zone at the peak is a part of the ligament.
+- the process zone at the peak is a part of the ligament;
+- the band ("Cohesive interfaces = all in band", Shear stiffness at rest = 1, the automatic
+  control), taken through its elastic start only (a full curve costs tens of seconds,
+  benchmarks/scb_band.py): Newton converges from the first step (without the stiffness at
+  rest the band's triangles have rigid motions), every cohesive face lies inside the box of
+  the mesh's "band" nodes and there are more of them than ligament faces, the supports carry
+  the pin's force and the energy balances.
 """
 
 import os
@@ -26,6 +32,7 @@ import sys
 import tempfile
 
 import ljcz_testing as t
+import vtk_files
 
 
 def main():
@@ -89,7 +96,46 @@ def main():
         zone = summary["figures"]["fpz_length_at_peak"]["value"]
         checks.check(0. < zone <= top[1] - tip[1], "process zone at the peak %.4g m, a part of the %.4g m ligament"
                      % (zone, top[1] - tip[1]))
+
+        prm, output = t.write_prm(os.path.join(root, "prm", "scb.prm"), tmp, "scb_band",
+                                  "subsection Mesh\n set File = %s\n set Cohesive interfaces = all in band\nend\n"
+                                  "subsection Cohesive law\n subsection Lennard-Jones\n"
+                                  "  set Shear stiffness at rest = 1\n end\nend\n"
+                                  "subsection Path following\n set Control = automatic\nend\n"
+                                  "subsection Linear solver\n set Direct solver = Amesos_Klu\nend\n"
+                                  "subsection Stage 1\n set Target load factor = 4e-6\nend" % mesh)
+        result = t.run(ljcz, prm, cwd=root)
+        if not checks.check(result.returncode == 0, "band: exit %d %s" % (result.returncode, result.stderr.strip())):
+            return checks.report()
+        summary, header, rows = t.read_outputs(output)
+        checks.check(summary["converged"] and t.all_finite(rows) and "cutting" not in result.stdout,
+                     "band: elastic start without cut-backs: " + summary["message"])
+        band = t.gmsh_group_nodes(mesh, "band")
+        low = [min(point[i] for point in band) for i in (0, 1)]
+        high = [max(point[i] for point in band) for i in (0, 1)]
+        faces = [midpoint for piece in vtk_files.read_frame(os.path.join(output, "interface-0000.pvtu"))
+                 for midpoint in face_midpoints(piece)]
+        inside = all(low[i] - 1e-12 <= m[i] <= high[i] + 1e-12 for m in faces for i in (0, 1))
+        checks.check(inside and len(faces) > len(ligament),
+                     "band: %d cohesive faces (ligament: %d), all inside x in [%.4g, %.4g], y in [%.4g, %.4g] m"
+                     % (len(faces), len(ligament) - 1, low[0], high[0], low[1], high[1]))
+        pin = [abs(f) for f in t.column(header, rows, "pin_force")]
+        left = t.column(header, rows, "support_left_force")
+        right = t.column(header, rows, "support_right_force")
+        statics = max(abs(l + r - p) for l, r, p in zip(left, right, pin)) / max(pin)
+        checks.check(statics <= 1e-8, "band: supports carry the pin's force: %.2e of the largest (limit 1e-8)"
+                     % statics)
+        balance = t.energy_balance_error(header, rows, [("pin_displacement", "pin_force")])
+        checks.check(balance <= tolerance, "band: energy balance error %.2e (limit %g)" % (balance, tolerance))
     return checks.report()
+
+
+def face_midpoints(piece):
+    """Midpoints (x, y) of the cohesive faces of one interface .vtu piece (one cell a face)."""
+    points = piece.arrays[("Points", "Points")]
+    ends = piece.arrays[("Cells", "connectivity")]
+    return [(0.5 * (points[3 * ends[2 * f]] + points[3 * ends[2 * f + 1]]),
+             0.5 * (points[3 * ends[2 * f] + 1] + points[3 * ends[2 * f + 1] + 1])) for f in range(piece.n_cells)]
 
 
 if __name__ == "__main__":
