@@ -97,15 +97,8 @@ BorderedNewton<dim, VectorType>::solve(
         {
           result.converged  = true;
           result.iterations = it;
-          // The converged tangent was assembled with the history before the step is
-          // committed: where friction sticks again or faces unload after the commit,
-          // it is not the tangent at the next step's start (UCS cylinder, 20 mm:
-          // starting from it, the first Newton attempt of every third step failed
-          // after its full budget, then converged in 6 iterations from a tangent
-          // assembled at the step's start). So the next step assembles its own,
-          // unless reusing this one saves a factorisation made already.
-          tangent_current = !system.factorises_on_demand();
-          largest_scale   = std::max(largest_scale, system.force_scale());
+          tangent_current   = true;
+          largest_scale     = std::max(largest_scale, system.force_scale());
           return result;
         }
       if (it == max_iterations)
@@ -124,7 +117,7 @@ BorderedNewton<dim, VectorType>::solve(
       rhs *= -1.;
       {
         dealii::TimerOutput::Scope scope(timers, "linear solve");
-        bool                       solved = system.solve(rhs, dx);
+        bool solved = system.solve(rhs, dx);
         for (unsigned int i = 0; solved && i < n_b; ++i)
           {
             rhs = system.load_derivative(borders[i]->bordered_load());

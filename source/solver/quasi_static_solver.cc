@@ -421,6 +421,17 @@ QuasiStaticSolver<dim, VectorType>::newton_step(const LoadStage                 
           stage.servo_load, stage.servo_force / thickness, newton_parameters.residual_tolerance);
       borders.push_back(servo.get());
     }
+  // The tangent of the last converged state was assembled with the history before the
+  // commit. Under a path constraint it is the better start: it knows which points were
+  // dissipating, where one assembled at the committed state sees them sticking or at
+  // their kink (the SCB band's first energy step then found the elastic unloading root).
+  // Under displacement control, where friction sticks again or faces unload after the
+  // commit, it is not the new step's tangent (UCS cylinder, 20 mm: the first Newton
+  // attempt of every third step failed after its 12 iterations, then converged in 6 from
+  // a tangent assembled at the step's start). Where the factorisation waits for a solve,
+  // a fresh tangent costs only its assembly, so such a step assembles its own.
+  if (constraint == nullptr && system.factorises_on_demand())
+    newton.invalidate_tangent();
   x = x_committed;
   return newton.solve(x, loads, borders, max_iterations, watch_branches);
 }
