@@ -58,7 +58,7 @@ def agreement(first, second):
 
 def iteration_seconds(summary):
     timings = summary["timings"]
-    return (timings.get("assembly and factorisation", 0.) + timings.get("linear solve", 0.)) / \
+    return (timings.get("assembly", 0.) + timings.get("linear solve", 0.)) / \
         max(summary["newton_iterations"], 1)
 
 

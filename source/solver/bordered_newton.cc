@@ -31,7 +31,7 @@ BorderedNewton<dim, VectorType>::solve(
 {
   const unsigned int n_b = borders.size();
   {
-    dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
+    dealii::TimerOutput::Scope scope(timers, "assembly");
     system.evaluate(x, loads, !tangent_current);
   }
   tangent_current = false;
@@ -182,7 +182,7 @@ BorderedNewton<dim, VectorType>::solve(
             loads[borders[i]->bordered_load()] = start_loads[i] + alpha * d_lambda[i];
           const bool last = search == parameters.line_search_steps;
           {
-            dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
+            dealii::TimerOutput::Scope scope(timers, "assembly");
             system.evaluate(x, loads, !std::isfinite(start) || last);
           }
           constraint_values();
@@ -190,7 +190,7 @@ BorderedNewton<dim, VectorType>::solve(
             break;
           if (merit(system.residual().l2_norm(), scale) < start)
             {
-              dealii::TimerOutput::Scope scope(timers, "assembly and factorisation");
+              dealii::TimerOutput::Scope scope(timers, "assembly");
               system.evaluate(x, loads, true);
               break;
             }
