@@ -13,8 +13,12 @@ namespace ljcz
  * whose last eliminated variables are a chosen set s gives the dense
  * S = A_ss - A_si A_ii^-1 A_is at about the cost of factorising A_ii, far
  * cheaper than one solve per Schur variable. Matrix and Schur complement are
- * centralised on rank 0; the factorisation runs on every rank of the
- * communicator. All calls are collective.
+ * centralised on rank 0, and MUMPS runs there alone: on several ranks its
+ * asynchronous factorisation adds the contributions of the fronts in the order
+ * they arrive, and two runs on 2 ranks gave Schur complements that differed in
+ * their last bits (1 run in 6 on prm/mode_I.prm, 3e-11 of the elastic energy at
+ * the end), where a run must repeat itself bit for bit (a restart continues it).
+ * All calls are collective: a failure on rank 0 is thrown on every rank.
  */
 class MumpsSchur
 {
@@ -58,7 +62,14 @@ private:
                  const std::vector<double> &values,
                  const std::vector<int>    &schur);
 
-  MPI_Comm              communicator;
+  /// Throw on every rank what the last MUMPS call on rank 0 failed with, if it did.
+  void
+  share_failure();
+
+  MPI_Comm     communicator;
+  unsigned int rank;
+  /// Rank 0 alone (MPI_COMM_NULL on the others): MUMPS's communicator.
+  MPI_Comm              solver_communicator = MPI_COMM_NULL;
   std::unique_ptr<Data> data;
 };
 } // namespace ljcz
