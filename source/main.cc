@@ -33,7 +33,7 @@ print_usage(std::ostream &out)
          "       ljcz --help                      this text\n"
          "Runs also under mpirun -np N. Outputs go to 'Output directory' (see doc/outputs.md).\n"
          "Exit status: 0 = finished, 1 = bad input, 2 = stopped early (summary.json says why;\n"
-         "SIGINT and SIGTERM stop after the current step with a checkpoint).\n"
+         "SIGINT, SIGTERM and SIGHUP stop after the current step with a checkpoint).\n"
          "Scenes:\n"
       << ljcz_scene_descriptions;
 }

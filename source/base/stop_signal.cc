@@ -20,6 +20,7 @@ catch_stop_signals()
 {
   std::signal(SIGINT, note_signal);
   std::signal(SIGTERM, note_signal);
+  std::signal(SIGHUP, note_signal);
 }
 
 int
@@ -37,6 +38,8 @@ signal_name(const int signal)
       return "SIGINT";
     case SIGTERM:
       return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
     default:
       return "signal " + std::to_string(signal);
     }

@@ -20,6 +20,8 @@ namespace
 const char          magic[]    = "ljcz checkpoint\n";
 const std::size_t   magic_size = sizeof(magic) - 1;
 const std::uint32_t version    = 1;
+/// On disk before they are renamed (AtomicFile): a checkpoint must survive a power cut.
+const bool synced = true, binary = true;
 
 /// FNV-1a, 64 bit: catches a truncated or damaged file, which is all it is for.
 std::uint64_t
@@ -162,8 +164,8 @@ CheckpointParameters::declare_parameters(dealii::ParameterHandler &prm)
                     "600",
                     dealii::Patterns::Double(0.),
                     "Write a checkpoint after a step when this much wall time has passed since "
-                    "the last one (or the start); 0: not by time [s]. A signal (SIGINT, SIGTERM) "
-                    "writes one too.");
+                    "the last one (or the start); 0: not by time [s]. A signal (SIGINT, "
+                    "SIGTERM, SIGHUP) writes one too.");
   prm.declare_entry("Resume",
                     "false",
                     dealii::Patterns::Bool(),
@@ -255,7 +257,7 @@ Checkpoints::write(const std::string &state, const unsigned int step, const doub
       MPI_Barrier(communicator);
     }
   {
-    AtomicFile          file(file_name(next, dealii::Utilities::int_to_string(rank, 4)), true);
+    AtomicFile file(file_name(next, dealii::Utilities::int_to_string(rank, 4)), binary, synced);
     const std::uint64_t size = state.size();
     const std::uint64_t hash = hash_bytes(state.data(), state.size());
     file.stream().write(magic, magic_size);
@@ -269,7 +271,7 @@ Checkpoints::write(const std::string &state, const unsigned int step, const doub
   MPI_Barrier(communicator);
   if (rank == 0)
     {
-      AtomicFile info(file_name(next, "info"));
+      AtomicFile info(file_name(next, "info"), !binary, synced);
       info.stream() << "ljcz checkpoint " << version << "\nranks " << n_ranks << "\nstep " << step
                     << entries_mark << problem_entries_in(entries) << end_mark;
       info.commit();

@@ -12,11 +12,14 @@ namespace ljcz
  * truncated file. Without commit() (an exception on the way) the temporary is removed.
  * Renaming over the old file also replaces it without truncating it, which ext4 writes
  * through to disk at close (4 ms a file against 0.1 ms, measured on the field series).
+ * A `synced` file (a checkpoint) is also flushed to disk (fsync) before the rename and
+ * its directory after it: a power cut then leaves the old file or the whole new one,
+ * never a renamed file whose data had not reached the disk.
  */
 class AtomicFile
 {
 public:
-  explicit AtomicFile(const std::string &path, bool binary = false);
+  explicit AtomicFile(const std::string &path, bool binary = false, bool synced = false);
 
   ~AtomicFile();
 
@@ -37,6 +40,7 @@ public:
 private:
   std::string   path, temporary;
   std::ofstream file;
+  bool          synced;
   bool          committed = false;
 };
 } // namespace ljcz

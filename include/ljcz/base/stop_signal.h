@@ -6,7 +6,7 @@
 namespace ljcz
 {
 /**
- * SIGINT and SIGTERM ask a run to stop: the handler only notes the signal (all a
+ * SIGINT, SIGTERM and SIGHUP (the terminal closed) ask a run to stop: the handler only notes the signal (all a
  * handler may safely do), and the step loop, between steps, writes a checkpoint and
  * summary.json and ends the run with exit status 2.
  */
@@ -17,7 +17,7 @@ catch_stop_signals();
 int
 stop_signal();
 
-/// "SIGINT", "SIGTERM" or "signal N".
+/// "SIGINT", "SIGTERM", "SIGHUP" or "signal N".
 std::string
 signal_name(int signal);
 } // namespace ljcz
