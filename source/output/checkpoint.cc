@@ -158,7 +158,8 @@ CheckpointParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("Steps",
                     "0",
                     dealii::Patterns::Integer(0),
-                    "Write a checkpoint (the state to continue from) every this many steps; "
+                    "Write a checkpoint (the state to continue from) every this many steps (the "
+                    "explicit solver: time steps, at the first history row after each multiple); "
                     "0: not by steps [-].");
   prm.declare_entry("Seconds",
                     "600",
@@ -230,7 +231,11 @@ Checkpoints::due(const unsigned int step, const double seconds) const
     return false;
   bool by_time = parameters.seconds > 0. && seconds - last_seconds >= parameters.seconds;
   by_time      = dealii::Utilities::MPI::broadcast(communicator, by_time, 0);
-  return by_time || (parameters.steps > 0 && step % parameters.steps == 0);
+  // A multiple of Steps passed since the last one: every Steps steps for the quasi-static
+  // solver, which asks after every step; the first history row after each multiple for
+  // the explicit one, which asks at the rows.
+  return by_time ||
+         (parameters.steps > 0 && step / parameters.steps > last_step / parameters.steps);
 }
 
 std::string

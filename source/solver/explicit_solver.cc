@@ -1,3 +1,4 @@
+#include <ljcz/base/binary_archive.h>
 #include <ljcz/base/stop_signal.h>
 #include <ljcz/model/lumped_mass.h>
 #include <ljcz/output/run_summary.h>
@@ -9,6 +10,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace ljcz
 {
@@ -158,14 +160,21 @@ ExplicitSolver<dim>::run_stage(const LoadStage &stage)
   AssertThrow(!stage.has_servo() || (stage.servo_load < loads.size() && stage.servo_load != k &&
                                      dg.is_displacement_load(stage.servo_load)),
               dealii::ExcMessage("internal: a servo needs another, displacement load"));
-  const double start_load = loads[k];
-  const double direction  = stage.target >= start_load ? 1. : -1.;
-  stage_peak              = PeakRecord();
-  frames.start_stage();
-  stage_start_dissipation = dissipation_cohesive;
-  stage_start_time        = time;
-  pcout << "Stage '" << stage.name << "' (explicit, " << scientific(parameters.loading_velocity, 3)
-        << " m/s)" << std::endl;
+  if (!std::exchange(resuming, false))
+    {
+      ++stages_started;
+      stage_start_load = loads[k];
+      stage_peak       = PeakRecord();
+      frames.start_stage();
+      stage_start_dissipation = dissipation_cohesive;
+      stage_start_time        = time;
+      pcout << "Stage '" << stage.name << "' (explicit, "
+            << scientific(parameters.loading_velocity, 3) << " m/s)" << std::endl;
+    }
+  else
+    pcout << "Stage '" << stage.name << "' (explicit), resumed after time step " << n_steps
+          << std::endl;
+  const double direction = stage.target >= stage_start_load ? 1. : -1.;
 
   dealii::TimerOutput::Scope scope(timers, "time steps");
   while (true)
@@ -193,14 +202,8 @@ ExplicitSolver<dim>::run_stage(const LoadStage &stage)
       if (n_steps % parameters.history_interval == 0)
         {
           record(stage);
-          // Asked at the rows only: a reduction every time step would cost more than the step.
-          if (const int signal = dealii::Utilities::MPI::max(stop_signal(), dg.communicator()))
-            {
-              stop_message = "stopped by " + signal_name(signal) + " at time step " +
-                             std::to_string(n_steps) +
-                             " (the explicit solver writes no checkpoint)";
-              return false;
-            }
+          if (checkpoint_or_stop())
+            return false;
         }
     }
 }
@@ -293,12 +296,11 @@ ExplicitSolver<dim>::note_peak(const LoadStage &stage)
 
 template <int dim>
 void
-ExplicitSolver<dim>::evaluate_and_accelerate()
+ExplicitSolver<dim>::update_displacement()
 {
-  const unsigned int n_loads = loads.size();
-  u                          = x;
-  external_force             = 0.;
-  for (unsigned int k = 0; k < n_loads; ++k)
+  u              = x;
+  external_force = 0.;
+  for (unsigned int k = 0; k < loads.size(); ++k)
     if (dg.is_displacement_load(k))
       u.add(loads[k], dg.lift(k));
     else
@@ -307,6 +309,14 @@ ExplicitSolver<dim>::evaluate_and_accelerate()
   // every time: 8 % of a step on the Mode-I block).
   u_ghosted.trilinos_vector().Import(u.trilinos_vector(), *ghost_import, Insert);
   dg.bulk_matrix().vmult(bulk_force, u);
+}
+
+template <int dim>
+void
+ExplicitSolver<dim>::evaluate_and_accelerate()
+{
+  const unsigned int n_loads = loads.size();
+  update_displacement();
 
   CohesiveInterface<dim> &interface = dg.interface();
   cohesive_force                    = 0.;
@@ -443,6 +453,85 @@ ExplicitSolver<dim>::record(const LoadStage &stage)
                                              figures.crack_ratio,
                                              std::abs(figures.force) >= stage_peak.force}))
     write_frame(*frame);
+}
+
+template <int dim>
+bool
+ExplicitSolver<dim>::checkpoint_or_stop()
+{
+  const int signal = dealii::Utilities::MPI::max(stop_signal(), dg.communicator());
+  if (checkpoints != nullptr && (signal != 0 || checkpoints->due(n_steps, clock.wall_time())))
+    {
+      dealii::TimerOutput::Scope scope(timers, "checkpoint");
+      BinaryWriter               archive;
+      serialize(archive);
+      checkpoints->write(archive.bytes(), n_steps, clock.wall_time());
+    }
+  if (signal == 0)
+    return false;
+  stop_message =
+      "stopped by " + signal_name(signal) + " at time step " + std::to_string(n_steps) +
+      (checkpoints != nullptr ? "; a checkpoint holds that state: continue with ljcz --resume " +
+                                    checkpoints->output_directory()
+                              : std::string());
+  return true;
+}
+
+template <int dim>
+template <class Archive>
+void
+ExplicitSolver<dim>::serialize(Archive &archive)
+{
+  // A mesh rebuilt from the prm must be the one the state belongs to, on every rank.
+  const std::uint64_t fingerprint = mesh_fingerprint(dg);
+  std::uint64_t       stored      = fingerprint;
+
+  archive &stored;
+  AssertThrow(dealii::Utilities::MPI::min(stored == fingerprint ? 1 : 0, dg.communicator()) == 1,
+              dealii::ExcMessage("Checkpoint/Resume = true: the mesh built from the prm is not "
+                                 "the checkpoint's (its dofs, cells or partition differ)"));
+
+  // Locally owned values: the layout is the mesh's, checked above.
+  for (VectorType *vector : {&x, &velocity})
+    {
+      std::vector<double> values(vector->begin(), vector->end());
+
+      archive &values;
+      if constexpr (Archive::loading)
+        {
+          AssertThrow(values.size() == vector->locally_owned_size(),
+                      dealii::ExcMessage("a checkpoint's displacement has another size"));
+          std::copy(values.begin(), values.end(), vector->begin());
+        }
+    }
+
+  // The step and its estimates as the run began with them: a restart goes on with the
+  // very same numbers even if the estimate came out differently in its last bit.
+  archive &frequencies &critical_step &dt &ramp_time &beta;
+  archive &loads &previous_loads &conjugates &previous_conjugates &time &work &kinetic &damping_work
+      &crack_ratio &dissipation_cohesive;
+  archive &stages_started &stage_start_load &stage_start_dissipation &stage_start_time &stage_peak
+      &figures &recorded_time &recorded_kinetic &recorded_damping &last_recorded_step &n_steps
+          &n_rows &stop_message;
+
+  CohesiveInterface<dim> &points = dg.interface();
+
+  archive &frames &fields &points &history;
+}
+
+template <int dim>
+unsigned int
+ExplicitSolver<dim>::resume(const std::string &state)
+{
+  BinaryReader archive(state);
+  serialize(archive);
+  AssertThrow(archive.at_end(), dealii::ExcMessage("a checkpoint holds more than a state"));
+  // The displacement the last row was written from (a final frame may need it); the
+  // velocity is the checkpoint's, the next step's evaluation overwrites the rest.
+  update_displacement();
+  resuming = true;
+  pcout << "Resumed from the checkpoint after time step " << n_steps << std::endl;
+  return stages_started - 1;
 }
 
 template <int dim>

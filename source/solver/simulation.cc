@@ -119,10 +119,6 @@ Simulation<dim>::run(const std::string                                          
 {
   const bool explicit_dynamics =
       parameters.solver.type == SolverParameters::Type::explicit_dynamics;
-  check_entry(!(explicit_dynamics && parameters.checkpoint.resume),
-              "Checkpoint/Resume",
-              "true",
-              "false with Solver/Type = explicit (only the quasi-static solver resumes)");
   // A refused resume stops here, before any output is touched.
   Checkpoints checkpoints(parameters.checkpoint, prm, parameters.output_directory, MPI_COMM_WORLD);
   const std::string resumed_state = parameters.checkpoint.resume ? checkpoints.read_newest() : "";
@@ -142,7 +138,9 @@ Simulation<dim>::run(const std::string                                          
                                  parameters.output_schedule,
                                  parameters.field_encoding,
                                  clock);
-      return run_stages(solver, scene, stages, figures);
+      solver.use_checkpoints(checkpoints);
+      const unsigned int first_stage = resumed_state.empty() ? 0 : solver.resume(resumed_state);
+      return run_stages(solver, scene, stages, figures, first_stage);
     }
 
   // Condense when the cohesive-face dofs are a small part of the problem.
@@ -182,7 +180,7 @@ Simulation<dim>::drive(System                                                   
                                                              clock);
   solver.use_checkpoints(checkpoints);
   const unsigned int first_stage = resumed_state.empty() ? 0 : solver.resume(resumed_state);
-  const bool finished = run_stages(solver, scene, stages, figures, first_stage);
+  const bool         finished    = run_stages(solver, scene, stages, figures, first_stage);
   if constexpr (std::is_same_v<System, SparseSystem<dim>>)
     {
       const typename SparseSystem<dim>::Seconds &spent = system.seconds();

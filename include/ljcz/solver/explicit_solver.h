@@ -3,6 +3,7 @@
 
 #include <ljcz/base/json_writer.h>
 #include <ljcz/model/dg_model.h>
+#include <ljcz/output/checkpoint.h>
 #include <ljcz/output/field_output.h>
 #include <ljcz/output/history_recorder.h>
 #include <ljcz/output/output_schedule.h>
@@ -38,6 +39,9 @@ namespace ljcz
  * velocities, the damping work the damping force on that mean velocity; their balance
  * with the stored and dissipated energies holds to O(dt^2) while the run is stable. A run
  * whose kinetic energy exceeds ten times the work put in has gone unstable and stops.
+ *
+ * Checkpoints and stop signals are taken at the history rows (a collective every time
+ * step would cost more than the step).
  */
 template <int dim> class ExplicitSolver
 {
@@ -51,6 +55,18 @@ public:
                  const OutputSchedule   &schedule,
                  const FieldEncoding    &encoding,
                  const dealii::Timer    &run_clock);
+
+  /// Write checkpoints as `checkpoints` says, and one when a stop signal came.
+  void
+  use_checkpoints(Checkpoints &checkpoints)
+  {
+    this->checkpoints = &checkpoints;
+  }
+
+  /// Continue from a checkpoint's `state` (Checkpoints::read_newest()): returns the
+  /// index of the stage it was taken in, which the next run_stage() continues.
+  unsigned int
+  resume(const std::string &state);
 
   /// Drive one stage; false when the run had to stop (message() says why).
   bool
@@ -113,6 +129,11 @@ private:
   std::optional<bool>
   stage_end(const LoadStage &stage, double direction);
 
+  /// u = x + sum_k lambda_k g_k with its ghosts, the traction loads and K u at the current
+  /// (x, loads).
+  void
+  update_displacement();
+
   /// The internal forces, reactions and cohesive histories at the current (x, loads); then
   /// the velocity update to the next half step with its kinetic and damping energy.
   void
@@ -133,6 +154,19 @@ private:
   /// Write the history row of the current state.
   void
   record(const LoadStage &stage);
+
+  /// At a history row: write a checkpoint if one is due or a stop signal came (on any
+  /// rank); true when the run is to stop.
+  bool
+  checkpoint_or_stop();
+
+  /// Everything a run continues from (checkpoints): the displacement and velocity, the
+  /// time step and its estimates, the load factors and reactions, the energy sums, the
+  /// stage's start and peak, every cohesive point's history, the field series' records
+  /// and the history rows so far.
+  template <class Archive>
+  void
+  serialize(Archive &archive);
 
   /// Write the fields of the current state as frame `frame`.
   void
@@ -174,9 +208,10 @@ private:
   /// Per the thickness: external work, kinetic energy at the current state, damping work.
   double work = 0., kinetic = 0., damping_work = 0.;
   /// Of the current state, reduced every step for the stage ends (per the thickness).
-  double crack_ratio = 0., dissipation_cohesive = 0.;
-  double stage_start_dissipation = 0., stage_start_time = 0.;
-  double interface_area = 0.;
+  double       crack_ratio = 0., dissipation_cohesive = 0.;
+  double       stage_start_dissipation = 0., stage_start_time = 0., stage_start_load = 0.;
+  unsigned int stages_started = 0;
+  double       interface_area = 0.;
   /// Below this energy (1e-12 of the fracture energy of the interface) nothing is unstable.
   double energy_floor = 0.;
 
@@ -192,6 +227,10 @@ private:
 
   HistoryRecorder  history;
   FieldOutput<dim> fields;
+
+  /// resume() has set the state in the middle of a stage: the next run_stage() goes on.
+  bool         resuming    = false;
+  Checkpoints *checkpoints = nullptr;
 };
 } // namespace ljcz
 
