@@ -7,6 +7,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 namespace
@@ -75,6 +76,12 @@ run(int argc, char **argv)
                           "--resume <output directory> [file.prm]");
       else
         ljcz::check_entry(argc == 2, "command line", file + " ...", "one parameter file");
+      if (resume && argc == 3)
+        ljcz::check_entry(std::filesystem::exists(file),
+                          "--resume",
+                          directory,
+                          "the output directory of a run that wrote a checkpoint (" + file +
+                              " does not exist)");
       const std::string scene = ljcz::Scenes::scene_in_file(file);
       ljcz::check_entry(!scene.empty(),
                         "Scene",

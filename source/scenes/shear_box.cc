@@ -1,5 +1,6 @@
 #include <ljcz/base/csv_writer.h>
 #include <ljcz/base/parameter_checks.h>
+#include <ljcz/base/stop_signal.h>
 #include <ljcz/output/output_directory.h>
 #include <ljcz/scenes/block_geometry.h>
 #include <ljcz/scenes/shear_box.h>
@@ -217,6 +218,15 @@ ShearBox::run()
   if (flavor == Flavor::mode_II)
     return run_sample(normal_stresses[0], common.output_directory, false).finished;
 
+  // Each sample writes and would resume its own checkpoints, but the series (its fit, its
+  // summary) has none of its own.
+  check_entry(!common.checkpoint.resume,
+              "Checkpoint/Resume",
+              "true",
+              "false for a direct shear series (Loading/Normal stresses has " +
+                  std::to_string(normal_stresses.size()) +
+                  " values): its samples keep checkpoints, the series does not resume; run "
+                  "it again");
   dealii::Timer clock;
   prepare_output_directory(common.output_directory);
   const bool          root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
@@ -230,6 +240,10 @@ ShearBox::run()
           run_sample(normal_stresses[i],
                      common.output_directory + "/sample-" + dealii::Utilities::int_to_string(i, 2),
                      true));
+      // A stop signal ends the series too (it would stop each sample left at its start).
+      if (!samples.back().finished &&
+          dealii::Utilities::MPI::max(stop_signal(), MPI_COMM_WORLD) != 0)
+        break;
     }
 
   // Least-squares line tau = tan(phi) sigma_n + c.
