@@ -9,9 +9,15 @@ from outside, when history.csv has reached a step drawn at random) at three step
 serially and on 2 ranks, and continued with `ljcz --resume`: history.csv and
 summary.json equal those of an uninterrupted run on as many ranks, to 1e-12 of each
 column's largest value (wall time aside). A restart repeats the very operations of the
-run it continues, so the difference is zero but for a bug (measured serially: 0); 1e-12
-is the issue's bound. On 2 ranks uninterrupted runs themselves differ by up to 3e-11
-(PARALLEL_TOLERANCE): a 2-rank restart is held to 1e-9.
+run it continues, so the difference is zero but for a bug (measured: 0, serially and on 2
+ranks); 1e-12 is the issue's bound. Two uninterrupted runs on 2 ranks are bit for bit the
+same too since MUMPS factorises on rank 0 alone (solver/mumps_schur.h: its parallel
+factorisation gave, 1 run in 6, a Schur complement differing in its last bits, and histories
+differing by 3.2e-11 of the elastic energy).
+
+The explicit solver, checkpointed at its history rows, killed at a random row serially and
+on 2 ranks and resumed, and stopped by SIGHUP and resumed, ends likewise to 1e-12. A
+direct shear series, which has no checkpoint of its own, refuses to resume in one line.
 
 Also: a SIGTERM ends the run with exit status 2 and a summary.json that says so
 (converged false, the signal named), and resuming it ends as the uninterrupted run; a
@@ -41,20 +47,18 @@ CHECKPOINTS = ("set Output interval = 1\n"
 NO_CHECKPOINTS = CHECKPOINTS % 0
 # Summary entries that measure the machine, not the run.
 WALL_KEYS = {"wall_seconds", "timings"}
-# On 2 ranks two uninterrupted runs are not bit for bit the same (the order of the parallel
-# sums varies): measured over 5 runs, the elastic energy, a cancellation of larger terms,
-# differed by 3.2e-11 of its largest value, the force by 1e-12 (near zero at the end), the
-# summary's energy balance error by 6e-12. A 2-rank restart is held to 1e-9 of each
-# column's largest value, 30 times that spread; a restart that lost any state is off by
-# far more (a step's increment is 1e-2 of the load).
-PARALLEL_TOLERANCE = 1e-9
+# The explicit solver (CDEM local damping, the default) to just past the peak, a row every
+# 50 time steps and a checkpoint at every fourth.
+EXPLICIT = ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
+            "  set Loading velocity = 5e-2\n  set History interval = 50\n end\nend\n"
+            "subsection Path following\n set Stop force fraction = 0.9\nend\n")
+EXPLICIT_ROWS_PER_CHECKPOINT = 4
+EXPLICIT_CHECKPOINT_STEPS = 50 * EXPLICIT_ROWS_PER_CHECKPOINT
+EXPLICIT_CHECKPOINTS = "subsection Checkpoint\n  set Steps = %d\n  set Seconds = 0\nend\n"
 
 
 def command(ljcz, arguments, ranks):
-    # One BLAS/OpenMP thread a rank: with more, the dense kernels' sums may be split
-    # differently from run to run, and two uninterrupted runs on 2 ranks then differ by 1e-11.
-    environment = dict(os.environ, HWLOC_HIDE_ERRORS="2", OMP_NUM_THREADS="1",
-                       OPENBLAS_NUM_THREADS="1")
+    environment = dict(os.environ, HWLOC_HIDE_ERRORS="2")
     line = [ljcz] + arguments
     if ranks > 1:
         line = ["mpirun", "--oversubscribe", "-np", str(ranks)] + line
@@ -109,18 +113,18 @@ def run_until(ljcz, prm, output, ranks, step, signal_number):
     return process.returncode, out
 
 
-def resume(ljcz, output, ranks, prm=None):
+def resume(ljcz, output, ranks=1, prm=None):
     line, environment = command(ljcz, ["--resume", output] + ([prm] if prm else []), ranks)
     return subprocess.run(line, capture_output=True, text=True, env=environment, timeout=600)
 
 
-def compare(checks, label, reference, result, ranks):
+def compare(checks, label, reference, result):
     (summary_a, header_a, rows_a), (summary_b, header_b, rows_b) = reference, result
     if not checks.check(header_a == header_b and len(rows_a) == len(rows_b),
                         "%s: history.csv has the reference's %d rows (%d)"
                         % (label, len(rows_a), len(rows_b))):
         return
-    tolerance = TOLERANCE if ranks == 1 else PARALLEL_TOLERANCE
+    tolerance = TOLERANCE
     worst, where = t.largest_relative_difference(header_a, rows_a, rows_b)
     checks.check(worst <= tolerance, "%s: history.csv, largest relative difference %.1e (%s)"
                  % (label, worst, where or "-"))
@@ -198,7 +202,7 @@ def main():
                 if truncate:
                     checks.check("incomplete" in result.stdout,
                                  "%s: the truncated checkpoint is passed over" % name)
-                compare(checks, name, references[ranks], t.read_outputs(output), ranks)
+                compare(checks, name, references[ranks], t.read_outputs(output))
 
         # SIGTERM: a checkpoint and summary.json, exit status 2; then it resumes.
         prm, output = t.write_prm(base, tmp, "sigterm", NO_CHECKPOINTS)
@@ -229,9 +233,74 @@ def main():
         result = resume(ljcz, output, 1)
         checks.check(result.returncode == 0, "SIGTERM: resumed run exits 0 (%d %s)"
                      % (result.returncode, result.stderr.strip()[-300:]))
-        compare(checks, "SIGTERM, resumed", references[1], t.read_outputs(output), 1)
+        compare(checks, "SIGTERM, resumed", references[1], t.read_outputs(output))
+
+        explicit_restarts(checks, ljcz, base, tmp, draw)
+        series_refused(checks, ljcz, tmp)
 
     return checks.report()
+
+
+def explicit_restarts(checks, ljcz, base, tmp, draw):
+    """The explicit solver, checkpointed at its history rows: killed at a row drawn at random
+    (serially and on 2 ranks) and resumed, it ends as the uninterrupted run to 1e-12; a
+    SIGHUP stops it with a checkpoint it resumes from."""
+    references = {}
+    for ranks in (1, 2):
+        prm, output = t.write_prm(base, tmp, "explicit-reference-np%d" % ranks,
+                                  EXPLICIT + EXPLICIT_CHECKPOINTS % 0)
+        line, environment = command(ljcz, [prm], ranks)
+        result = subprocess.run(line, capture_output=True, text=True, env=environment,
+                                timeout=600)
+        checks.check(result.returncode == 0, "explicit: uninterrupted run on %d rank(s) exits 0 "
+                     "(%d %s)" % (ranks, result.returncode, result.stderr.strip()[-300:]))
+        references[ranks] = t.read_outputs(output)
+    n_rows = len(references[1][2]) - 1
+    checks.check(n_rows >= 20, "explicit: the reference run writes %d rows" % n_rows)
+    # Past two checkpoints, in the first half of the run.
+    first = 2 * EXPLICIT_ROWS_PER_CHECKPOINT + 1
+    for ranks in (1, 2):
+        row = draw.randrange(first, n_rows // 2)
+        name = "explicit-kill-np%d-row%d" % (ranks, row)
+        prm, output = t.write_prm(base, tmp, name,
+                                  EXPLICIT + EXPLICIT_CHECKPOINTS % EXPLICIT_CHECKPOINT_STEPS)
+        status, _ = run_until(ljcz, prm, output, ranks, row, signal.SIGKILL)
+        killed_at = history_rows(output)
+        checks.check(status != 0 and killed_at < n_rows,
+                     "%s: killed with %d rows in history.csv (status %d)"
+                     % (name, killed_at, status))
+        result = resume(ljcz, output, ranks)
+        checks.check(result.returncode == 0, "%s: resumed run exits 0 (%d %s)"
+                     % (name, result.returncode, result.stderr.strip()[-300:]))
+        compare(checks, name, references[ranks], t.read_outputs(output))
+
+    # SIGHUP (a closed terminal) stops a run as SIGTERM does.
+    prm, output = t.write_prm(base, tmp, "explicit-sighup", EXPLICIT + EXPLICIT_CHECKPOINTS % 0)
+    status, _ = run_until(ljcz, prm, output, 1, n_rows // 3, signal.SIGHUP)
+    summary = json.load(open(os.path.join(output, "summary.json")))
+    checks.check(status == 2 and summary["converged"] is False and "SIGHUP" in summary["message"]
+                 and "--resume" in summary["message"],
+                 "explicit, SIGHUP: exit status 2 (%d), summary.json says why: %s"
+                 % (status, summary["message"]))
+    result = resume(ljcz, output, 1)
+    checks.check(result.returncode == 0, "explicit, SIGHUP: resumed run exits 0 (%d %s)"
+                 % (result.returncode, result.stderr.strip()[-300:]))
+    compare(checks, "explicit, SIGHUP, resumed", references[1], t.read_outputs(output))
+
+
+def series_refused(checks, ljcz, tmp):
+    """A direct shear series has no checkpoint of its own: its resume is refused in one line
+    naming the entry."""
+    prm, output = t.write_prm(None, tmp, "series", "set Scene = direct shear\n"
+                              "subsection Loading\n set Normal stresses = 1e5, 2e5\nend\n")
+    os.makedirs(output)
+    for given, expected in ((prm, "Checkpoint/Resume"), (None, "--resume")):
+        result = resume(ljcz, output, 1, given)
+        message = result.stderr.strip()
+        checks.check(result.returncode == 1 and len(message.splitlines()) == 1
+                     and expected in message,
+                     "a direct shear series' resume%s is refused in one line: %s"
+                     % (" with its prm" if given else "", message))
 
 
 if __name__ == "__main__":
