@@ -14,7 +14,8 @@ namespace ljcz
  * through to disk at close (4 ms a file against 0.1 ms, measured on the field series).
  * A `synced` file (a checkpoint) is also flushed to disk (fsync) before the rename and
  * its directory after it: a power cut then leaves the old file or the whole new one,
- * never a renamed file whose data had not reached the disk.
+ * never a renamed file whose data had not reached the disk (about 1 ms a checkpoint
+ * of the Mode-I block on ext4: 0.11 s for 107 checkpoints against 0.017 s without).
  */
 class AtomicFile
 {
