@@ -17,7 +17,8 @@ differing by 3.2e-11 of the elastic energy).
 
 The explicit solver, checkpointed at its history rows, killed at a random row serially and
 on 2 ranks and resumed, and stopped by SIGHUP and resumed, ends likewise to 1e-12. A
-direct shear series, which has no checkpoint of its own, refuses to resume in one line.
+direct shear series, which writes no checkpoints, refuses to resume in one line, and a
+SIGTERM ends it after the sample it stopped.
 
 Also: a SIGTERM ends the run with exit status 2 and a summary.json that says so
 (converged false, the signal named), and resuming it ends as the uninterrupted run; a
@@ -236,7 +237,7 @@ def main():
         compare(checks, "SIGTERM, resumed", references[1], t.read_outputs(output))
 
         explicit_restarts(checks, ljcz, base, tmp, draw)
-        series_refused(checks, ljcz, tmp)
+        series_refused(checks, ljcz, tmp, base)
 
     return checks.report()
 
@@ -288,9 +289,28 @@ def explicit_restarts(checks, ljcz, base, tmp, draw):
     compare(checks, "explicit, SIGHUP, resumed", references[1], t.read_outputs(output))
 
 
-def series_refused(checks, ljcz, tmp):
-    """A direct shear series has no checkpoint of its own: its resume is refused in one line
-    naming the entry."""
+def series_refused(checks, ljcz, tmp, base):
+    """A direct shear series writes no checkpoints: its resume is refused in one line naming
+    the entry; a SIGTERM ends it after the sample it stopped."""
+    prm, output = t.write_prm(os.path.join(os.path.dirname(base), "direct_shear.prm"), tmp,
+                              "series-sigterm",
+                              "subsection Loading\n set Normal stresses = 1e5, 2e5, 4e5\nend\n")
+    process = subprocess.Popen([ljcz, prm], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               text=True)
+    deadline = time.time() + 300
+    while (history_rows(os.path.join(output, "sample-01")) < 5 and process.poll() is None
+           and time.time() < deadline):
+        time.sleep(0.002)
+    process.send_signal(signal.SIGTERM)
+    process.communicate(timeout=300)
+    summary = json.load(open(os.path.join(output, "summary.json")))
+    sample = json.load(open(os.path.join(output, "sample-01", "summary.json")))
+    checks.check(process.returncode == 2 and summary["samples"] == 2 and not summary["converged"]
+                 and "SIGTERM" in sample["message"] and "--resume" not in sample["message"]
+                 and not os.path.exists(os.path.join(output, "sample-01", "checkpoints")),
+                 "a direct shear series stopped by SIGTERM in its second sample ends there, "
+                 "without checkpoints (exit %d, %d samples): %s"
+                 % (process.returncode, summary["samples"], sample["message"]))
     prm, output = t.write_prm(None, tmp, "series", "set Scene = direct shear\n"
                               "subsection Loading\n set Normal stresses = 1e5, 2e5\nend\n")
     os.makedirs(output)

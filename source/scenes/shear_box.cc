@@ -104,6 +104,8 @@ ShearBox::run_sample(const double normal_stress, const std::string &directory, c
 {
   SimulationParameters parameters = common;
   parameters.output_directory     = directory;
+  // The series does not resume (run()): its samples keep no checkpoints.
+  parameters.checkpoint.resumable = !is_series;
   Simulation<2> runner(parameters, prm);
 
   auto &mesh = runner.model().triangulation();
@@ -218,15 +220,14 @@ ShearBox::run()
   if (flavor == Flavor::mode_II)
     return run_sample(normal_stresses[0], common.output_directory, false).finished;
 
-  // Each sample writes and would resume its own checkpoints, but the series (its fit, its
-  // summary) has none of its own.
+  // The series' state (its samples' figures, the fit) is no checkpoint's, and a sample
+  // resumed alone would not go on to the rest: a series keeps no checkpoints.
   check_entry(!common.checkpoint.resume,
               "Checkpoint/Resume",
               "true",
               "false for a direct shear series (Loading/Normal stresses has " +
                   std::to_string(normal_stresses.size()) +
-                  " values): its samples keep checkpoints, the series does not resume; run "
-                  "it again");
+                  " values), which writes no checkpoints and does not resume: run it again");
   dealii::Timer clock;
   prepare_output_directory(common.output_directory);
   const bool          root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;

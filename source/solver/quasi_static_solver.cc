@@ -160,8 +160,7 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
 
       restore();
       const std::string failure =
-          !result.linear_failure.empty()
-              ? result.linear_failure
+          !result.linear_failure.empty() ? result.linear_failure
           : rejection.empty()
               ? "Newton did not converge (|R| = " + scientific(result.residual, 2) + ")"
               : "step rejected: " + rejection;
@@ -186,9 +185,7 @@ bool
 QuasiStaticSolver<dim, VectorType>::checkpoint_or_stop()
 {
   const int signal = dealii::Utilities::MPI::max(stop_signal(), dg.communicator());
-  if (checkpoints == nullptr)
-    return signal != 0;
-  if (signal != 0 || checkpoints->due(n_steps, clock.wall_time()))
+  if (checkpoints != nullptr && (signal != 0 || checkpoints->due(n_steps, clock.wall_time())))
     {
       dealii::TimerOutput::Scope scope(timers, "checkpoint");
       BinaryWriter               archive;
@@ -197,9 +194,11 @@ QuasiStaticSolver<dim, VectorType>::checkpoint_or_stop()
     }
   if (signal == 0)
     return false;
-  stop_message = "stopped by " + signal_name(signal) + " after step " + std::to_string(n_steps) +
-                 "; a checkpoint holds that state: continue with ljcz --resume " +
-                 checkpoints->output_directory();
+  stop_message =
+      "stopped by " + signal_name(signal) + " after step " + std::to_string(n_steps) +
+      (checkpoints != nullptr ? "; a checkpoint holds that state: continue with ljcz --resume " +
+                                    checkpoints->output_directory()
+                              : std::string());
   return true;
 }
 

@@ -138,7 +138,8 @@ Simulation<dim>::run(const std::string                                          
                                  parameters.output_schedule,
                                  parameters.field_encoding,
                                  clock);
-      solver.use_checkpoints(checkpoints);
+      if (parameters.checkpoint.resumable)
+        solver.use_checkpoints(checkpoints);
       const unsigned int first_stage = resumed_state.empty() ? 0 : solver.resume(resumed_state);
       return run_stages(solver, scene, stages, figures, first_stage);
     }
@@ -178,7 +179,8 @@ Simulation<dim>::drive(System                                                   
                                                              parameters.output_schedule,
                                                              parameters.field_encoding,
                                                              clock);
-  solver.use_checkpoints(checkpoints);
+  if (parameters.checkpoint.resumable)
+    solver.use_checkpoints(checkpoints);
   const unsigned int first_stage = resumed_state.empty() ? 0 : solver.resume(resumed_state);
   const bool         finished    = run_stages(solver, scene, stages, figures, first_stage);
   if constexpr (std::is_same_v<System, SparseSystem<dim>>)

@@ -20,6 +20,9 @@ struct CheckpointParameters
   /// Every this many seconds of wall time (0: not by time).
   double seconds = 600.;
   bool   resume  = false;
+  /// Not an entry: false for a run that cannot be resumed (a sample of a direct shear
+  /// series), which then writes no checkpoint, a signal stopping it without one.
+  bool resumable = true;
 
   static void
   declare_parameters(dealii::ParameterHandler &prm);
