@@ -20,6 +20,8 @@ namespace
 const char          magic[]    = "ljcz checkpoint\n";
 const std::size_t   magic_size = sizeof(magic) - 1;
 const std::uint32_t version    = 1;
+/// On disk before they are renamed (AtomicFile): a checkpoint must survive a power cut.
+const bool synced = true, binary = true;
 
 /// FNV-1a, 64 bit: catches a truncated or damaged file, which is all it is for.
 std::uint64_t
@@ -156,14 +158,15 @@ CheckpointParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("Steps",
                     "0",
                     dealii::Patterns::Integer(0),
-                    "Write a checkpoint (the state to continue from) every this many steps; "
+                    "Write a checkpoint (the state to continue from) every this many steps (the "
+                    "explicit solver: time steps, at the first history row after each multiple); "
                     "0: not by steps [-].");
   prm.declare_entry("Seconds",
                     "600",
                     dealii::Patterns::Double(0.),
                     "Write a checkpoint after a step when this much wall time has passed since "
-                    "the last one (or the start); 0: not by time [s]. A signal (SIGINT, SIGTERM) "
-                    "writes one too.");
+                    "the last one (or the start); 0: not by time [s]. A signal (SIGINT, "
+                    "SIGTERM, SIGHUP) writes one too.");
   prm.declare_entry("Resume",
                     "false",
                     dealii::Patterns::Bool(),
@@ -228,7 +231,11 @@ Checkpoints::due(const unsigned int step, const double seconds) const
     return false;
   bool by_time = parameters.seconds > 0. && seconds - last_seconds >= parameters.seconds;
   by_time      = dealii::Utilities::MPI::broadcast(communicator, by_time, 0);
-  return by_time || (parameters.steps > 0 && step % parameters.steps == 0);
+  // A multiple of Steps passed since the last one: every Steps steps for the quasi-static
+  // solver, which asks after every step; the first history row after each multiple for
+  // the explicit one, which asks at the rows.
+  return by_time ||
+         (parameters.steps > 0 && step / parameters.steps > last_step / parameters.steps);
 }
 
 std::string
@@ -255,7 +262,7 @@ Checkpoints::write(const std::string &state, const unsigned int step, const doub
       MPI_Barrier(communicator);
     }
   {
-    AtomicFile          file(file_name(next, dealii::Utilities::int_to_string(rank, 4)), true);
+    AtomicFile file(file_name(next, dealii::Utilities::int_to_string(rank, 4)), binary, synced);
     const std::uint64_t size = state.size();
     const std::uint64_t hash = hash_bytes(state.data(), state.size());
     file.stream().write(magic, magic_size);
@@ -269,7 +276,7 @@ Checkpoints::write(const std::string &state, const unsigned int step, const doub
   MPI_Barrier(communicator);
   if (rank == 0)
     {
-      AtomicFile info(file_name(next, "info"));
+      AtomicFile info(file_name(next, "info"), !binary, synced);
       info.stream() << "ljcz checkpoint " << version << "\nranks " << n_ranks << "\nstep " << step
                     << entries_mark << problem_entries_in(entries) << end_mark;
       info.commit();

@@ -1,5 +1,6 @@
 #include <ljcz/base/csv_writer.h>
 #include <ljcz/base/parameter_checks.h>
+#include <ljcz/base/stop_signal.h>
 #include <ljcz/output/output_directory.h>
 #include <ljcz/scenes/block_geometry.h>
 #include <ljcz/scenes/shear_box.h>
@@ -103,6 +104,8 @@ ShearBox::run_sample(const double normal_stress, const std::string &directory, c
 {
   SimulationParameters parameters = common;
   parameters.output_directory     = directory;
+  // The series does not resume (run()): its samples keep no checkpoints.
+  parameters.checkpoint.resumable = !is_series;
   Simulation<2> runner(parameters, prm);
 
   auto &mesh = runner.model().triangulation();
@@ -217,6 +220,14 @@ ShearBox::run()
   if (flavor == Flavor::mode_II)
     return run_sample(normal_stresses[0], common.output_directory, false).finished;
 
+  // The series' state (its samples' figures, the fit) is no checkpoint's, and a sample
+  // resumed alone would not go on to the rest: a series keeps no checkpoints.
+  check_entry(!common.checkpoint.resume,
+              "Checkpoint/Resume",
+              "true",
+              "false for a direct shear series (Loading/Normal stresses has " +
+                  std::to_string(normal_stresses.size()) +
+                  " values), which writes no checkpoints and does not resume: run it again");
   dealii::Timer clock;
   prepare_output_directory(common.output_directory);
   const bool          root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
@@ -230,6 +241,10 @@ ShearBox::run()
           run_sample(normal_stresses[i],
                      common.output_directory + "/sample-" + dealii::Utilities::int_to_string(i, 2),
                      true));
+      // A stop signal ends the series too (it would stop each sample left at its start).
+      if (!samples.back().finished &&
+          dealii::Utilities::MPI::max(stop_signal(), MPI_COMM_WORLD) != 0)
+        break;
     }
 
   // Least-squares line tau = tan(phi) sigma_n + c.
