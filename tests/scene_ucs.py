@@ -15,9 +15,9 @@ its peak on 1 and on 2 MPI ranks:
   column within 1e-8 of its largest value (100 times the prm's Newton tolerance), the same
   steps, each within one Newton iteration.
 
-Cost: about 75 s of CPU for the serial run and 2 x 60 s for the parallel one (measured on a
-shared machine: 80 steps to the peak, 7 Newton iterations a step, a MUMPS factorisation per
-iteration; doc/ucs.md): over the 60 s the issue asks, hence the label `long`.
+Cost: 37 s of wall time alone on 2 cores (the serial run to 80 % after the peak, 65 steps,
+then the 2-rank run to the peak), about 75 s inside the suite at ctest -j2; the longest test,
+hence the label `long`.
 """
 
 import math
@@ -27,9 +27,11 @@ import tempfile
 
 import ljcz_testing as t
 
-# Peak axial stress of the 20 mm mesh, Pa, from prm/ucs.prm as committed (35.510 MPa at
-# 3.726 per mille; benchmarks/ucs_mesh_study.py prints it).
-REFERENCE_PEAK = 35.51e6
+# Peak axial stress of the 20 mm mesh, Pa, from prm/ucs.prm as committed (35.589 MPa at
+# 3.736 per mille; benchmarks/ucs_mesh_study.py prints it). 35.510 MPa before the
+# displacement-controlled steps started from a fresh tangent: the same curve, its peak
+# sampled by other steps.
+REFERENCE_PEAK = 35.59e6
 AREA = math.pi * 0.04 ** 2
 TOLERANCE = 1e-8
 
