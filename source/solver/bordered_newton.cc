@@ -60,6 +60,7 @@ BorderedNewton<dim, VectorType>::solve(
   CohesiveInterface<dim> &interface = system.model().interface();
   const MPI_Comm          comm      = system.model().communicator();
   std::vector<bool>       dissipating, dissipating_before, switched;
+  std::vector<double>     over_tolerance;
 
   NewtonResult result;
   for (unsigned int it = 0;; ++it)
@@ -101,7 +102,23 @@ BorderedNewton<dim, VectorType>::solve(
           largest_scale     = std::max(largest_scale, system.force_scale());
           return result;
         }
-      if (it == max_iterations)
+      // |R| against its tolerance (converged at <= 1). An iteration that has stalled
+      // gives up before its budget: over its last four iterations it reduced that ratio
+      // by less than 10 % an iteration, and at that rate it would still be above the
+      // tolerance at max_iterations. (The SCB band's secant retries: 48 iterations
+      // each, the ratio falling 1-5 % per three of them, none converged; a quadratic
+      // convergence after a slow start is faster than 10 % an iteration.)
+      over_tolerance.push_back(result.residual / std::max(parameters.residual_tolerance * scale,
+                                                          system.roundoff_floor()));
+      constexpr unsigned int window  = 4;
+      bool                   stalled = false;
+      if (it >= 2 * window && it < max_iterations && over_tolerance[it] > 1.)
+        {
+          const double rate =
+              std::pow(over_tolerance[it] / over_tolerance[it - window], 1. / window);
+          stalled = rate > 0.9 && over_tolerance[it] * std::pow(rate, max_iterations - it) > 1.;
+        }
+      if (it == max_iterations || stalled)
         {
           // Points still switch in at least two of the last four iterations.
           result.branches_cycled =
@@ -117,7 +134,7 @@ BorderedNewton<dim, VectorType>::solve(
       rhs *= -1.;
       {
         dealii::TimerOutput::Scope scope(timers, "linear solve");
-        bool solved = system.solve(rhs, dx);
+        bool                       solved = system.solve(rhs, dx);
         for (unsigned int i = 0; solved && i < n_b; ++i)
           {
             rhs = system.load_derivative(borders[i]->bordered_load());
