@@ -1,4 +1,5 @@
 #include <ljcz/base/atomic_file.h>
+#include <ljcz/base/stop_signal.h>
 #include <ljcz/output/checkpoint.h>
 
 #include <deal.II/base/exceptions.h>
@@ -373,6 +374,29 @@ Checkpoints::read_newest()
     }
   AssertThrow(false, dealii::ExcMessage(entry + "no complete checkpoint in " + directory));
   return "";
+}
+
+std::string
+checkpoint_or_stop(Checkpoints                        *checkpoints,
+                   const unsigned int                  step,
+                   const double                        seconds,
+                   const MPI_Comm                      communicator,
+                   dealii::TimerOutput                &timers,
+                   const std::function<std::string()> &state,
+                   const std::string                  &where)
+{
+  const int signal = dealii::Utilities::MPI::max(stop_signal(), communicator);
+  if (checkpoints != nullptr && (signal != 0 || checkpoints->due(step, seconds)))
+    {
+      dealii::TimerOutput::Scope scope(timers, "checkpoint");
+      checkpoints->write(state(), step, seconds);
+    }
+  if (signal == 0)
+    return "";
+  return "stopped by " + signal_name(signal) + " " + where +
+         (checkpoints != nullptr ? "; a checkpoint holds that state: continue with ljcz --resume " +
+                                       checkpoints->output_directory()
+                                 : std::string());
 }
 
 template std::uint64_t

@@ -1,5 +1,4 @@
 #include <ljcz/base/binary_archive.h>
-#include <ljcz/base/stop_signal.h>
 #include <ljcz/model/lumped_mass.h>
 #include <ljcz/output/run_summary.h>
 #include <ljcz/solver/explicit_solver.h>
@@ -459,21 +458,21 @@ template <int dim>
 bool
 ExplicitSolver<dim>::checkpoint_or_stop()
 {
-  const int signal = dealii::Utilities::MPI::max(stop_signal(), dg.communicator());
-  if (checkpoints != nullptr && (signal != 0 || checkpoints->due(n_steps, clock.wall_time())))
-    {
-      dealii::TimerOutput::Scope scope(timers, "checkpoint");
-      BinaryWriter               archive;
-      serialize(archive);
-      checkpoints->write(archive.bytes(), n_steps, clock.wall_time());
-    }
-  if (signal == 0)
+  const std::string message = ljcz::checkpoint_or_stop(
+      checkpoints,
+      n_steps,
+      clock.wall_time(),
+      dg.communicator(),
+      timers,
+      [this]() {
+        BinaryWriter archive;
+        serialize(archive);
+        return archive.bytes();
+      },
+      "at time step " + std::to_string(n_steps));
+  if (message.empty())
     return false;
-  stop_message =
-      "stopped by " + signal_name(signal) + " at time step " + std::to_string(n_steps) +
-      (checkpoints != nullptr ? "; a checkpoint holds that state: continue with ljcz --resume " +
-                                    checkpoints->output_directory()
-                              : std::string());
+  stop_message = message;
   return true;
 }
 

@@ -5,8 +5,10 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace ljcz
@@ -108,10 +110,26 @@ private:
   MPI_Comm             communicator;
   unsigned int         rank, n_ranks;
   /// The number of the next checkpoint, and the step and time of the last one.
-  unsigned int next          = 0;
-  unsigned int last_step     = 0;
-  double       last_seconds  = 0.;
+  unsigned int next         = 0;
+  unsigned int last_step    = 0;
+  double       last_seconds = 0.;
 };
+
+/**
+ * Where a solver may stop (between its steps): a checkpoint of `state()` when one is due
+ * after `step` steps at `seconds` of wall time or a stop signal came to any rank. The
+ * stop message when a signal came ("stopped by SIGTERM <where>", and how to resume when a
+ * checkpoint was written), else empty. `checkpoints` may be null (a run that cannot be
+ * resumed): then only the signal is asked.
+ */
+std::string
+checkpoint_or_stop(Checkpoints                        *checkpoints,
+                   unsigned int                        step,
+                   double                              seconds,
+                   MPI_Comm                            communicator,
+                   dealii::TimerOutput                &timers,
+                   const std::function<std::string()> &state,
+                   const std::string                  &where);
 } // namespace ljcz
 
 #endif
