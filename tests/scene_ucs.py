@@ -16,8 +16,8 @@ its peak on 1 and on 2 MPI ranks:
   steps, each within one Newton iteration.
 
 Cost: 37 s of wall time alone on 2 cores (the serial run to 80 % after the peak, 65 steps,
-then the 2-rank run to the peak), about 75 s inside the suite at ctest -j2; the longest test,
-hence the label `long`.
+then the 2-rank run to the peak), 33-39 s inside the suite at ctest -j2: with scene_mesh
+the longest test, hence the label `long`.
 """
 
 import math
