@@ -20,14 +20,19 @@ Usage: scene_direct_shear.py <ljcz> <prm/direct_shear.prm>
    in stage 1, and the most slipped point set the sense): 24.7 degrees, 2.52 MPa.
 4. The fitted line is the inputs' Mohr-Coulomb envelope, tau_max + tan(phi) sigma_n, computed
    here from the prm (tau_max = Shear strength, phi = Friction angle): within 5 % in angle and
-   in cohesion, for the prm's 39 degrees and, with everything else the same, for 45 degrees.
-   At 25 degrees the fit is printed, not asserted: it gives 22.0 degrees and 2.72 MPa
-   (-12 % and -8 %), an open item of the issue: every peak lies 7.8 to 9.1 % below the
-   inputs' line, also where no point is in tension (from 0.8 MPa on), so it is the cohesion
-   mobilised at the peak (progressive failure, a larger share of the strength at 25
-   degrees), not the tension side. With `Shear strength in tension = mohr-coulomb` (the default) the interface's
-   strength follows that line where the half-edge loads put it in tension as well as where
-   they compress it, so the average of the point-wise envelope is the line itself; with
+   in cohesion, for the prm's 39 degrees and, with everything else the same, for 45 and 25
+   degrees. At 25 degrees the interface is made more ductile (Mode I fracture energy 200
+   instead of 50 J/m^2, so G_II = tau_max G_I / (0.4753 sigma_t) = 477 instead of 119 J/m^2
+   and the characteristic length E G_II / tau_max^2 = 0.14 m instead of 0.034 m, against the
+   box's 0.05 m width): with the shipped 50 J/m^2 every peak lies 8-9 % below the inputs'
+   line (22.0 degrees, 2.72 MPa), also where no point is in tension, because at the peak
+   of the box's force the interface has already softened where it started to slip
+   (progressive failure of a brittle interface, which a friction angle of 25 degrees leaves
+   a larger share of the strength to); at 200 J/m^2 the fit was 24.75 degrees, 2.936 MPa,
+   at 800 J/m^2 24.98 degrees, 2.949 MPa. The series returns the inputs' envelope where the
+   interface is ductile on the scale of the box. With `Shear strength in tension =
+   mohr-coulomb` (the default) the interface's strength follows that line where the
+   half-edge loads put it in tension as well as where they compress it, so the average of the point-wise envelope is the line itself; with
    `independent` the tension side keeps tau_max, and the fit at 39 degrees lies outside
    5 % (checked: the option is what closes it).
 """
@@ -154,10 +159,10 @@ def main():
     prm_angle = inputs.number("Cohesive law/Lennard-Jones/Friction angle")
     fits = {prm_angle: (angle, cohesion)}
     with tempfile.TemporaryDirectory(prefix="ljcz-direct-shear-angles-") as tmp:
-        for phi in (25., 45.):
+        for phi, ductile in ((25., "    set Mode I fracture energy = 200\n"), (45., "")):
             prm, output = t.write_prm(base, tmp, "phi-%g" % phi,
                                       "subsection Cohesive law\n  subsection Lennard-Jones\n"
-                                      "    set Friction angle = %g\n  end\nend\n" % phi)
+                                      "    set Friction angle = %g\n%s  end\nend\n" % (phi, ductile))
             result = t.run(ljcz, prm)
             checks.check(result.returncode == 0, "phi %g: exit code %d %s" % (phi, result.returncode, result.stderr.strip()))
             with open(os.path.join(output, "series.csv")) as handle:
@@ -172,10 +177,6 @@ def main():
             rows = list(csv.reader(handle))[1:]
         slope_independent, cohesion_independent = least_squares([(float(a), float(b)) for a, b in rows])
     for phi, (fitted_angle, fitted_cohesion) in sorted(fits.items()):
-        if phi == 25.:
-            print("phi 25 (not asserted): fitted angle %.3f deg, cohesion %.4g Pa"
-                  % (fitted_angle, fitted_cohesion))
-            continue
         checks.check(abs(fitted_angle - phi) <= 0.05 * phi,
                      "phi %g: fitted angle %.3f deg, inputs' %.3f (5 %%)" % (phi, fitted_angle, phi))
         checks.check(abs(fitted_cohesion - tau_max) <= 0.05 * tau_max,
