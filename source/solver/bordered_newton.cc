@@ -27,7 +27,8 @@ BorderedNewton<dim, VectorType>::solve(
     std::vector<double>                                        &loads,
     const std::vector<const PathConstraint<dim, VectorType> *> &borders,
     const unsigned int                                          max_iterations,
-    const bool                                                  watch_branches)
+    const bool                                                  watch_branches,
+    const bool                                                  update_once)
 {
   const unsigned int n_b = borders.size();
   {
@@ -93,8 +94,9 @@ BorderedNewton<dim, VectorType>::solve(
         }
       if (!std::isfinite(result.residual))
         return result;
-      if (constraints_met && result.residual <= std::max(parameters.residual_tolerance * scale,
-                                                         system.roundoff_floor()))
+      if (constraints_met && (it > 0 || !update_once) &&
+          result.residual <= std::max(parameters.residual_tolerance * scale,
+                                      system.roundoff_floor()))
         {
           result.converged  = true;
           result.iterations = it;

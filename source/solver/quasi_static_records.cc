@@ -48,18 +48,20 @@ QuasiStaticSolver<dim, VectorType>::serialize(Archive &archive)
                                  "the checkpoint's (its dofs, cells or partition differ)"));
 
   // Locally owned values: the layout is the mesh's, checked above.
-  std::vector<double> values(x_committed.begin(), x_committed.end());
-
-  archive &values;
-  if constexpr (Archive::loading)
+  for (VectorType *vector : {&x_committed, &x_change})
     {
-      AssertThrow(values.size() == std::size_t(x_committed.end() - x_committed.begin()),
-                  dealii::ExcMessage("a checkpoint's solution has another size"));
-      std::copy(values.begin(), values.end(), x_committed.begin());
+      std::vector<double> values(vector->begin(), vector->end());
+      archive &values;
+      if constexpr (Archive::loading)
+        {
+          AssertThrow(values.size() == std::size_t(vector->end() - vector->begin()),
+                      dealii::ExcMessage("a checkpoint's solution has another size"));
+          std::copy(values.begin(), values.end(), vector->begin());
+        }
     }
 
   archive &stages_started &stage_start_load &loads &figures &stage_peak &last_slope &last_imbalance
-      &step_release &travelled &n_steps &n_iterations &stop_message;
+      &step_release &travelled &n_steps &n_iterations &stop_message &change_increment;
 
   CohesiveInterface<dim> &points = dg.interface();
 
@@ -102,9 +104,12 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
 {
   CohesiveInterface<dim> &interface = dg.interface();
   interface.commit();
+  const unsigned int k = stage.load;
+  x_change = x;
+  x_change -= x_committed;
+  change_increment = step_was_displacement ? loads[k] - ledger.committed_factors()[k] : 0.;
   x_committed = x;
 
-  const unsigned int k = stage.load;
   travelled += std::abs(loads[k] - ledger.committed_factors()[k]);
   ledger.commit(loads, current_conjugates());
   const std::vector<double> &conjugates = ledger.committed_conjugates();

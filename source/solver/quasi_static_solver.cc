@@ -47,6 +47,7 @@ QuasiStaticSolver<dim, VectorType>::QuasiStaticSolver(System                    
 {
   system.initialize_vector(x);
   system.initialize_vector(x_committed);
+  system.initialize_vector(x_change);
   loads.assign(dg.description().n_loads, 0.);
   const unsigned int n_measures = dg.description().measures.size();
   measure_gradients.resize(n_measures);
@@ -89,6 +90,7 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
                                    dg.cohesive_law().nominal_inputs().mode_II_fracture_energy) *
                               dg.interface().totals(dg.communicator()).area * thickness);
       frames.start_stage();
+      change_increment = 0.;
       // The peak, the slope and the force columns are those of this stage's load.
       stage_peak    = PeakRecord();
       last_slope    = 0.;
@@ -139,6 +141,7 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
           recorded.force_before       = figures.force;
           recorded.dissipation_before = figures.dissipation_cohesive;
           step_release                = ledger.release_since_commit(loads, current_conjugates());
+          step_was_displacement = constraint == nullptr;
           record_step(stage, result);
           recorded.force_after       = figures.force;
           recorded.dissipation_after = figures.dissipation_cohesive;
@@ -334,10 +337,19 @@ QuasiStaticSolver<dim, VectorType>::newton_step(const LoadStage                 
   // attempt of every third step failed after its 12 iterations, then converged in 6 from
   // a tangent assembled at the step's start). Where the factorisation waits for a solve,
   // a fresh tangent costs only its assembly, so such a step assembles its own.
-  if (constraint == nullptr && system.factorises_on_demand())
+  //
+  // A displacement step after another of the same stage starts from the last step's change,
+  // scaled to this increment, rather than from the committed state: where faces go into
+  // contact or stick, Newton from the committed state spends its first iterations finding
+  // which (UCS cylinder, 20 mm: 7 iterations a step before the peak, 3 from the prediction).
+  // The predicted state is not the committed one, so its tangent is assembled there.
+  x                    = x_committed;
+  const bool predicted = constraint == nullptr && change_increment != 0.;
+  if (predicted)
+    x.add(increment / change_increment, x_change);
+  if (constraint == nullptr && (predicted || system.factorises_on_demand()))
     newton.invalidate_tangent();
-  x = x_committed;
-  return newton.solve(x, loads, borders, max_iterations, watch_branches);
+  return newton.solve(x, loads, borders, max_iterations, watch_branches, predicted);
 }
 
 template <int dim, class VectorType>

@@ -50,14 +50,18 @@ public:
    * `max_iterations` iterations. On return the system is evaluated at the final
    * (x, loads), with the tangent unless it failed before any update. With
    * `watch_branches` it records whether the points switch branches (for
-   * NewtonResult::branches_cycled; one reduction per iteration).
+   * NewtonResult::branches_cycled; one reduction per iteration). With `update_once` the
+   * start is not accepted before one update: a predicted start's residual is the round-off
+   * of the prediction where it is exact, and whether a step took 0 or 1 iterations would
+   * hang on that round-off (a broken bar: 0 with one linear solver, 1 with another).
    */
   NewtonResult
   solve(VectorType                                                 &x,
         std::vector<double>                                        &loads,
         const std::vector<const PathConstraint<dim, VectorType> *> &borders,
         unsigned int                                                max_iterations,
-        bool                                                        watch_branches);
+        bool                                                        watch_branches,
+        bool                                                        update_once = false);
 
   /// The next solve must assemble the tangent at its start point (the state changed).
   void

@@ -227,6 +227,12 @@ private:
   EnergyLedger                    ledger;
 
   VectorType x, x_committed;
+  /// The change of x in the last committed step, and that step's load increment where it
+  /// was a displacement step of the current stage (else 0): the next one's prediction.
+  VectorType x_change;
+  double     change_increment = 0.;
+  /// Set before a step is recorded: was it a displacement step (no path constraint)?
+  bool step_was_displacement = false;
   /// The load factors of the state being computed.
   std::vector<double> loads;
   /// The model's measures (history columns; 'two-point' controls the first) as
