@@ -30,7 +30,13 @@ ENERGY_TERMS = ("energy_elastic", "energy_interface", "dissipation_cohesive", "d
 
 
 def explicit(velocity, damping="none", coefficient=0., factor=0.9, stop_fraction=0.):
-    return ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
+    # No field frames but the last: under Output interval = automatic the frame of a new
+    # peak is rewritten at each row that rises above it, which with a row every time step
+    # is most rows of the loading (5600 frames in the local-damping run's 12000 rows, 16 s
+    # of its 17 s).
+    # The checks read history.csv and summary.json only, which the frames leave unchanged.
+    return ("set Output interval = 0\n"
+            "subsection Solver\n set Type = explicit\n subsection Explicit\n"
             "  set Loading velocity = %g\n  set Damping = %s\n  set Damping coefficient = %g\n"
             "  set Time step safety factor = %g\n  set History interval = 1\n end\nend\n"
             "subsection Path following\n set Stop force fraction = %g\nend\n"
