@@ -57,6 +57,17 @@ set_target_properties(ljcz PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:ljcz_core>"
 add_dependencies(ljcz ljcz_core)
 
 enable_testing()
+# The tests' interpreter: the python3 on the PATH, resolved once to the program it starts.
+# A version manager's python3 is a shim (pyenv's: a shell script, 0.3 s a start), which
+# ctest would otherwise pay at every test.
+find_program(LJCZ_PYTHON_ON_PATH python3)
+if(LJCZ_PYTHON_ON_PATH)
+  execute_process(COMMAND ${LJCZ_PYTHON_ON_PATH} -c "import sys; print(sys.executable)"
+                  OUTPUT_VARIABLE LJCZ_PYTHON OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+if(NOT LJCZ_PYTHON)
+  message(FATAL_ERROR "the tests need python3 on the PATH (scripts/install-dependencies.sh)")
+endif()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)
 add_subdirectory(tutorials)

@@ -12,7 +12,7 @@ endfunction()
 # the given labels.
 function(ljcz_add_run_test name labels)
   add_test(NAME ${name}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py $<TARGET_FILE:ljcz> ${ARGN})
+           COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py $<TARGET_FILE:ljcz> ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
@@ -65,12 +65,12 @@ list(FILTER LJCZ_SHIPPED_PRM EXCLUDE REGEX "/ucs\\.prm$")
 foreach(prm ${LJCZ_SHIPPED_PRM})
   get_filename_component(name ${prm} NAME_WE)
   add_test(NAME plot_${name}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py $<TARGET_FILE:ljcz>
+           COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py $<TARGET_FILE:ljcz>
                    ${CMAKE_SOURCE_DIR}/scripts/plot.py ${prm})
   set_tests_properties(plot_${name} PROPERTIES LABELS "output;plot" SKIP_RETURN_CODE 77)
 endforeach()
 add_test(NAME plot_without_matplotlib
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py --without-matplotlib
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py --without-matplotlib
                  ${CMAKE_SOURCE_DIR}/scripts/plot.py)
 set_tests_properties(plot_without_matplotlib PROPERTIES LABELS "output;plot")
 
@@ -82,8 +82,8 @@ set_tests_properties(mpi_equals_serial_explicit PROPERTIES PROCESSORS 2)
 # The repository stands on its own (issue 15): every path and document section a file cites
 # exists in it, and doc/parameters.md is what --print-parameters prints today.
 add_test(NAME doc_references
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_references.py ${CMAKE_SOURCE_DIR})
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/doc_references.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(doc_references PROPERTIES LABELS "doc")
 add_test(NAME parameters_doc
-         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/parameters_doc.py $<TARGET_FILE:ljcz> --check)
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/parameters_doc.py $<TARGET_FILE:ljcz> --check)
 set_tests_properties(parameters_doc PROPERTIES LABELS "doc")

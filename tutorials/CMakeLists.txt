@@ -10,7 +10,7 @@ function(ljcz_add_tutorial step)
   deal_ii_setup_target(${step})
   set_target_properties(${step} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${run_dir})
   add_test(NAME tutorial_${step}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.py $<TARGET_FILE:${step}>
+           COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.py $<TARGET_FILE:${step}>
                    ${source_dir} ${run_dir})
   set_tests_properties(tutorial_${step} PROPERTIES LABELS "tutorial" TIMEOUT 120)
 endfunction()
