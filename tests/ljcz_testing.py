@@ -118,13 +118,19 @@ class Inputs:
     compute their references from these, so a reference always follows the prm it is
     checked on (a changed input changes the reference, not the verdict)."""
 
+    # A scene's defaults, per (executable, scene): a test of many runs of one scene asks once.
+    defaults = {}
+
     def __init__(self, ljcz, prm):
         with open(prm) as handle:
             own = parse_prm(handle.read())
-        listing = run(ljcz, ["--print-parameters", own["Scene"]])
-        if listing.returncode != 0:
-            raise RuntimeError("ljcz --print-parameters failed: " + listing.stderr)
-        self.values = parse_prm(listing.stdout)
+        key = (ljcz, own["Scene"])
+        if key not in Inputs.defaults:
+            listing = run(ljcz, ["--print-parameters", own["Scene"]])
+            if listing.returncode != 0:
+                raise RuntimeError("ljcz --print-parameters failed: " + listing.stderr)
+            Inputs.defaults[key] = parse_prm(listing.stdout)
+        self.values = dict(Inputs.defaults[key])
         self.values.update(own)
 
     def text(self, key):
