@@ -48,8 +48,16 @@ ljcz_add_run_test(material_sweep "scene;friction"
 ljcz_add_run_test(scene_mesh "scene;mesh" ${CMAKE_SOURCE_DIR})
 ljcz_add_run_test(scene_scb "scene;mesh" ${CMAKE_SOURCE_DIR})
 ljcz_add_run_test(scene_tet_compliance "scene;mesh")
-ljcz_add_run_test(scene_ucs "scene;mesh;mpi;long" ${CMAKE_SOURCE_DIR})
-set_tests_properties(scene_ucs PROPERTIES PROCESSORS 2 TIMEOUT 3600)
+# The cylinder's serial run on one core, then on two the 2-rank run compared with it (it reads
+# the serial run's outputs, kept in the build tree).
+ljcz_add_run_test(scene_ucs "scene;mesh;long" ${CMAKE_SOURCE_DIR}
+                  ${CMAKE_CURRENT_BINARY_DIR}/scene_ucs)
+set_tests_properties(scene_ucs PROPERTIES TIMEOUT 3600 FIXTURES_SETUP ucs_serial_run)
+add_test(NAME scene_ucs_mpi
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scene_ucs.py --parallel
+                 $<TARGET_FILE:ljcz> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene_ucs)
+set_tests_properties(scene_ucs_mpi PROPERTIES LABELS "scene;mesh;mpi;long" PROCESSORS 2
+                     TIMEOUT 3600 FIXTURES_REQUIRED ucs_serial_run)
 
 # The command line a new user tries first.
 ljcz_add_run_test(command_line "unit;output" ${CMAKE_SOURCE_DIR}/prm)

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Uniaxial compression of the cylinder with every face cohesive (prm/ucs.prm), coarse.
 
-Usage: scene_ucs.py <ljcz> <repository root>
+Usage: scene_ucs.py <ljcz> <repository root> <run directory>
+       scene_ucs.py --parallel <ljcz> <repository root> <run directory>
 
 prm/ucs.prm on meshes/ucs_cylinder_20mm.msh (meshes/ucs_cylinder.geo at 20 mm), run past
-its peak on 1 and on 2 MPI ranks:
+its peak serially into <run directory>/np1 (ctest: scene_ucs, one core), then with
+--parallel on 2 MPI ranks to that run's peak (ctest: scene_ucs_mpi, two cores, after
+scene_ucs, whose run it reads):
 - the run gets through the peak (the force falls after it), no NaN in history.csv;
 - the energy balance (work summed from history.csv against elastic + interface energy +
   dissipations) within the path following's Energy tolerance;
@@ -15,15 +18,17 @@ its peak on 1 and on 2 MPI ranks:
   column within 1e-8 of its largest value (100 times the prm's Newton tolerance), the same
   steps, each within one Newton iteration.
 
-Cost: 37 s of wall time alone on 2 cores (the serial run to 80 % after the peak, 65 steps,
-then the 2-rank run to the peak), 33-39 s inside the suite at ctest -j2: with scene_mesh
-the longest test, hence the label `long`.
+Cost on 2 quiet cores: 37 s the two runs (20 s the serial one), alone or inside the suite;
+with scene_mesh the longest tests, hence the label `long`. MUMPS keeps OpenBLAS's
+threads: under OPENBLAS_NUM_THREADS=1 the runs agree to 1e-11 until the step before the
+peak, and at the peak step the 2-rank run takes another Newton path (11 iterations against
+5, friction dissipation 2.4e-2 apart).
 """
 
 import math
 import os
+import shutil
 import sys
-import tempfile
 
 import ljcz_testing as t
 
@@ -42,80 +47,98 @@ def peak_row(header, rows):
     return max(range(len(rows)), key=lambda k: force[k])
 
 
-def main():
-    ljcz, root = sys.argv[1], sys.argv[2]
-    checks = t.Checks()
-    ucs = os.path.join(root, "prm", "ucs.prm")
+def run(checks, ljcz, root, directory, ranks, extra=""):
+    """prm/ucs.prm on the 20 mm mesh in directory/np<ranks>; its outputs, or None if it failed."""
     settings = ("subsection Mesh\n set File = %s\nend\n"
                 "subsection Path following\n set Stop force fraction = 0.8\nend\n"
                 % os.path.join(root, "meshes", "ucs_cylinder_20mm.msh"))
-    results = {}
-    with tempfile.TemporaryDirectory(prefix="ljcz-ucs-") as tmp:
-        peak_step = None
-        for ranks in (1, 2):
-            # The parallel run stops at the serial run's peak: it is compared up to there.
-            extra = "" if peak_step is None else (
-                "subsection Path following\n set Maximum steps = %d\nend\n" % peak_step)
-            prm, output = t.write_prm(ucs, tmp, "np%d" % ranks, settings + extra)
-            result = t.run(ljcz, prm, ranks, timeout=1800)
-            if not checks.check(result.returncode in (0, 2) if peak_step else result.returncode == 0,
-                                "%d ranks: exit %d %s" % (ranks, result.returncode, result.stderr.strip()[-400:])):
-                return checks.report()
-            results[ranks] = t.read_outputs(output)
-            if peak_step is None:
-                _, header, rows = results[1]
-                peak_step = int(rows[peak_row(header, rows)][header.index("step")])
-        summary, header, rows = results[1]
-        checks.check(t.all_finite(rows), "no NaN in history.csv")
-        k = peak_row(header, rows)
-        force = t.column(header, rows, "platen_force")
-        checks.check(k < len(rows) - 1 and force[-1] < force[k], "past the peak (row %d of %d)" % (k, len(rows)))
-        peak = force[k] / AREA
-        strain = t.column(header, rows, "platen_displacement")[k] / HEIGHT
-        print("peak %.4g MPa at %.4g per mille, %d steps" % (peak / 1e6, 1e3 * strain, len(rows)))
-        # summary.json's specimen figures, from history.csv and the cylinder's nominal
-        # section and height (not the prm's Specimen entries): the same arithmetic on the
-        # same numbers, to round-off.
-        figures = summary["figures"]
-        first = next(i for i in range(len(rows)) if t.column(header, rows, "platen_displacement")[i] != 0.)
-        first_stress = abs(force[first]) / AREA
-        first_strain = abs(t.column(header, rows, "platen_displacement")[first]) / HEIGHT
-        for name, expected in (("peak_stress", abs(force[k]) / AREA), ("strain_at_peak", abs(strain)),
-                               ("effective_youngs_modulus", first_stress / first_strain)):
-            value = figures[name]["value"]
-            checks.check(abs(value / expected - 1.) <= 1e-9, "summary.json %s %.9g, from history.csv %.9g"
-                         % (name, value, expected))
-        checks.check(figures["peak_stress"].get("reference") == 40.03e6,
-                     "peak_stress against the experiment's 40.03 MPa")
-        # Only that the prm asks for the plane: its fit is checked against an interface of
-        # known angle in scene_mesh; on this mesh the damage is diffuse and the angle means
-        # nothing (doc/ucs.md).
-        present = all(name in figures for name in ("fracture_plane_angle", "fracture_plane_thickness"))
-        checks.check(present, "summary.json has the fracture plane (%s)"
-                     % (", ".join("%s %.4g" % (n, figures[n]["value"])
-                                  for n in ("fracture_plane_angle", "fracture_plane_thickness"))
-                        if present else "missing"))
-        inputs = t.Inputs(ljcz, ucs)
-        tolerance = inputs.number("Path following/Energy tolerance")
-        balance = t.energy_balance_error(header, rows, [("platen_displacement", "platen_force")])
-        checks.check(balance <= tolerance, "energy balance error %.2e (limit %g)" % (balance, tolerance))
-        if REFERENCE_PEAK is not None:
-            checks.check(abs(peak / REFERENCE_PEAK - 1.) <= 0.05,
-                         "peak %.5g Pa against the reference %.5g Pa (limit 5 %%)" % (peak, REFERENCE_PEAK))
-        _, header2, rows2 = results[2]
-        if checks.check(len(rows2) == k + 1, "2 ranks reach the peak row (%d rows)" % len(rows2)):
-            worst, where = t.largest_relative_difference(header, rows[:k + 1], rows2[:k + 1],
-                                                         ("wall_seconds", "newton_iterations"))
-            checks.check(worst <= TOLERANCE, "2 ranks vs 1 up to the peak: %.2e (%s; limit %g)"
-                         % (worst, where, TOLERANCE))
-            # A count, not a figure: where faces switch between stick and slip, the last
-            # iterate of a step lands on either side of the residual tolerance depending on
-            # rounding (the peak step took 5 iterations on one rank and 6 on two, every
-            # figure equal to 2e-9), so a step may take one iteration more or less.
-            iterations = [t.column(header, r[:k + 1], "newton_iterations") for r in (rows, rows2)]
-            spread = max(abs(a - b) for a, b in zip(*iterations))
-            checks.check(spread <= 1, "Newton iterations per step on 2 ranks within one of 1 rank's "
-                         "(largest difference %d)" % spread)
+    prm, output = t.write_prm(os.path.join(root, "prm", "ucs.prm"), directory, "np%d" % ranks,
+                              settings + extra)
+    if os.path.exists(output):
+        shutil.rmtree(output)
+    result = t.run(ljcz, prm, ranks, timeout=1800)
+    # The parallel run stops at its step limit (exit 2: stopped, not converged).
+    if not checks.check(result.returncode in (0, 2) if extra else result.returncode == 0,
+                        "%d ranks: exit %d %s" % (ranks, result.returncode, result.stderr.strip()[-400:])):
+        return None
+    return t.read_outputs(output)
+
+
+def serial(checks, ljcz, root, directory):
+    results = run(checks, ljcz, root, directory, 1)
+    if results is None:
+        return
+    summary, header, rows = results
+    checks.check(t.all_finite(rows), "no NaN in history.csv")
+    k = peak_row(header, rows)
+    force = t.column(header, rows, "platen_force")
+    checks.check(k < len(rows) - 1 and force[-1] < force[k], "past the peak (row %d of %d)" % (k, len(rows)))
+    peak = force[k] / AREA
+    strain = t.column(header, rows, "platen_displacement")[k] / HEIGHT
+    print("peak %.4g MPa at %.4g per mille, %d steps" % (peak / 1e6, 1e3 * strain, len(rows)))
+    # summary.json's specimen figures, from history.csv and the cylinder's nominal
+    # section and height (not the prm's Specimen entries): the same arithmetic on the
+    # same numbers, to round-off.
+    figures = summary["figures"]
+    first = next(i for i in range(len(rows)) if t.column(header, rows, "platen_displacement")[i] != 0.)
+    first_stress = abs(force[first]) / AREA
+    first_strain = abs(t.column(header, rows, "platen_displacement")[first]) / HEIGHT
+    for name, expected in (("peak_stress", abs(force[k]) / AREA), ("strain_at_peak", abs(strain)),
+                           ("effective_youngs_modulus", first_stress / first_strain)):
+        value = figures[name]["value"]
+        checks.check(abs(value / expected - 1.) <= 1e-9, "summary.json %s %.9g, from history.csv %.9g"
+                     % (name, value, expected))
+    checks.check(figures["peak_stress"].get("reference") == 40.03e6,
+                 "peak_stress against the experiment's 40.03 MPa")
+    # Only that the prm asks for the plane: its fit is checked against an interface of
+    # known angle in scene_mesh; on this mesh the damage is diffuse and the angle means
+    # nothing (doc/ucs.md).
+    present = all(name in figures for name in ("fracture_plane_angle", "fracture_plane_thickness"))
+    checks.check(present, "summary.json has the fracture plane (%s)"
+                 % (", ".join("%s %.4g" % (n, figures[n]["value"])
+                              for n in ("fracture_plane_angle", "fracture_plane_thickness"))
+                    if present else "missing"))
+    inputs = t.Inputs(ljcz, os.path.join(root, "prm", "ucs.prm"))
+    tolerance = inputs.number("Path following/Energy tolerance")
+    balance = t.energy_balance_error(header, rows, [("platen_displacement", "platen_force")])
+    checks.check(balance <= tolerance, "energy balance error %.2e (limit %g)" % (balance, tolerance))
+    if REFERENCE_PEAK is not None:
+        checks.check(abs(peak / REFERENCE_PEAK - 1.) <= 0.05,
+                     "peak %.5g Pa against the reference %.5g Pa (limit 5 %%)" % (peak, REFERENCE_PEAK))
+
+
+def parallel(checks, ljcz, root, directory):
+    """2 ranks against the serial run left in directory/np1, up to its peak."""
+    _, header, rows = t.read_outputs(os.path.join(directory, "np1"))
+    k = peak_row(header, rows)
+    peak_step = int(rows[k][header.index("step")])
+    results = run(checks, ljcz, root, directory, 2,
+                  "subsection Path following\n set Maximum steps = %d\nend\n" % peak_step)
+    if results is None:
+        return
+    _, header2, rows2 = results
+    if checks.check(len(rows2) == k + 1, "2 ranks reach the peak row (%d rows)" % len(rows2)):
+        worst, where = t.largest_relative_difference(header, rows[:k + 1], rows2[:k + 1],
+                                                     ("wall_seconds", "newton_iterations"))
+        checks.check(worst <= TOLERANCE, "2 ranks vs 1 up to the peak: %.2e (%s; limit %g)"
+                     % (worst, where, TOLERANCE))
+        # A count, not a figure: where faces switch between stick and slip, the last
+        # iterate of a step lands on either side of the residual tolerance depending on
+        # rounding (the peak step took 5 iterations on one rank and 6 on two, every
+        # figure equal to 2e-9), so a step may take one iteration more or less.
+        iterations = [t.column(header, r[:k + 1], "newton_iterations") for r in (rows, rows2)]
+        spread = max(abs(a - b) for a, b in zip(*iterations))
+        checks.check(spread <= 1, "Newton iterations per step on 2 ranks within one of 1 rank's "
+                     "(largest difference %d)" % spread)
+
+
+def main():
+    arguments = sys.argv[1:]
+    part = parallel if arguments[0] == "--parallel" else serial
+    ljcz, root, directory = arguments[1:] if part is parallel else arguments
+    checks = t.Checks()
+    os.makedirs(directory, exist_ok=True)
+    part(checks, ljcz, root, directory)
     return checks.report()
 
 
