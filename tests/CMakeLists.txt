@@ -34,8 +34,11 @@ ljcz_add_cxx_test(solver_jacobian "unit;solver")
 ljcz_add_run_test(scene_mode_I "scene" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 ljcz_add_run_test(mpi_equals_serial "mpi" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 set_tests_properties(mpi_equals_serial PROPERTIES PROCESSORS 2)
-ljcz_add_run_test(checkpoint_restart "checkpoint;mpi;explicit" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
-set_tests_properties(checkpoint_restart PROPERTIES PROCESSORS 2)
+ljcz_add_run_test(checkpoint_restart "checkpoint;explicit" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+add_test(NAME checkpoint_restart_mpi
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_restart.py --parallel
+                 $<TARGET_FILE:ljcz> ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(checkpoint_restart_mpi PROPERTIES LABELS "checkpoint;mpi;explicit" PROCESSORS 2)
 ljcz_add_run_test(scene_snapback "scene;path-following"
                   ${CMAKE_SOURCE_DIR}/prm/mode_I_snapback.prm)
 ljcz_add_run_test(stability_battery "stability" ${CMAKE_CURRENT_BINARY_DIR}/stability_battery.md)

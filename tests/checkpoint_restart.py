@@ -2,7 +2,8 @@
 """A run killed and resumed from its checkpoint ends as if it had not been stopped
 (doc/outputs.md, "Checkpoints").
 
-Usage: checkpoint_restart.py <ljcz> <prm/mode_I.prm>
+Usage: checkpoint_restart.py <ljcz> <prm/mode_I.prm>              serially (ctest: checkpoint_restart)
+       checkpoint_restart.py --parallel <ljcz> <prm/mode_I.prm>   on 2 ranks (checkpoint_restart_mpi)
 
 The Mode-I scene with a checkpoint every 3 steps is killed with SIGKILL (a genuine kill
 from outside, when history.csv has reached a step drawn at random) at three steps,
@@ -160,120 +161,126 @@ def newest_rank_file(output):
 
 
 def main():
-    ljcz, base = sys.argv[1], sys.argv[2]
+    arguments = sys.argv[1:]
+    # The serial and the 2-rank restarts are two ctest tests, so that the serial ones hold
+    # one core and only the 2-rank ones two.
+    ranks = 2 if arguments[0] == "--parallel" else 1
+    ljcz, base = arguments[-2:]
     checks = t.Checks()
     seed = int(os.environ.get("LJCZ_TEST_SEED", time.time()))
     print("kill steps drawn with seed %d (LJCZ_TEST_SEED repeats them)" % seed)
     draw = random.Random(seed)
     with tempfile.TemporaryDirectory(prefix="ljcz-checkpoint-") as tmp:
-        references = {}
-        for ranks in (1, 2):
-            prm, output = t.write_prm(base, tmp, "reference-np%d" % ranks, NO_CHECKPOINTS)
-            line, environment = command(ljcz, [prm], ranks)
-            result = subprocess.run(line, capture_output=True, text=True, env=environment,
-                                    timeout=600)
-            checks.check(result.returncode == 0, "uninterrupted run on %d rank(s) exits 0 (%d)"
-                         % (ranks, result.returncode))
-            references[ranks] = t.read_outputs(output)
-        n_steps = references[1][0]["steps"]
+        prm, output = t.write_prm(base, tmp, "reference-np%d" % ranks, NO_CHECKPOINTS)
+        line, environment = command(ljcz, [prm], ranks)
+        result = subprocess.run(line, capture_output=True, text=True, env=environment,
+                                timeout=600)
+        checks.check(result.returncode == 0, "uninterrupted run on %d rank(s) exits 0 (%d)"
+                     % (ranks, result.returncode))
+        reference = t.read_outputs(output)
+        n_steps = reference[0]["steps"]
         checks.check(n_steps >= 15, "the reference run takes %d steps" % n_steps)
 
         # Past two checkpoints (the truncation below needs one to fall back to), in the
         # first half of the run, so that a kill lands before the run ends on a busy machine.
-        for ranks in (1, 2):
-            steps = sorted(draw.sample(range(2 * INTERVAL + 1, n_steps // 2), 3))
-            for index, step in enumerate(steps):
-                name = "kill-np%d-step%d" % (ranks, step)
-                prm, output = t.write_prm(base, tmp, name, CHECKPOINTS % INTERVAL)
-                status, _ = run_until(ljcz, prm, output, ranks, step, signal.SIGKILL)
-                killed_at = history_rows(output)
-                checks.check(status != 0 and killed_at < n_steps,
-                             "%s: killed with %d steps in history.csv (status %d)"
-                             % (name, killed_at, status))
-                truncate = ranks == 1 and index == 0
-                if truncate:
-                    newest, n_checkpoints = newest_rank_file(output)
-                    checks.check(n_checkpoints >= 2, "%s: the two newest checkpoints kept (%d)"
-                                 % (name, n_checkpoints))
-                    with open(newest, "r+b") as handle:
-                        handle.truncate(os.path.getsize(newest) // 2)
-                result = resume(ljcz, output, ranks)
-                checks.check(result.returncode == 0, "%s: resumed run exits 0 (%d %s)"
-                             % (name, result.returncode, result.stderr.strip()[-300:]))
-                if truncate:
-                    checks.check("incomplete" in result.stdout,
-                                 "%s: the truncated checkpoint is passed over" % name)
-                compare(checks, name, references[ranks], t.read_outputs(output))
+        steps = sorted(draw.sample(range(2 * INTERVAL + 1, n_steps // 2), 3))
+        for index, step in enumerate(steps):
+            name = "kill-np%d-step%d" % (ranks, step)
+            prm, output = t.write_prm(base, tmp, name, CHECKPOINTS % INTERVAL)
+            status, _ = run_until(ljcz, prm, output, ranks, step, signal.SIGKILL)
+            killed_at = history_rows(output)
+            checks.check(status != 0 and killed_at < n_steps,
+                         "%s: killed with %d steps in history.csv (status %d)"
+                         % (name, killed_at, status))
+            truncate = ranks == 1 and index == 0
+            if truncate:
+                newest, n_checkpoints = newest_rank_file(output)
+                checks.check(n_checkpoints >= 2, "%s: the two newest checkpoints kept (%d)"
+                             % (name, n_checkpoints))
+                with open(newest, "r+b") as handle:
+                    handle.truncate(os.path.getsize(newest) // 2)
+            result = resume(ljcz, output, ranks)
+            checks.check(result.returncode == 0, "%s: resumed run exits 0 (%d %s)"
+                         % (name, result.returncode, result.stderr.strip()[-300:]))
+            if truncate:
+                checks.check("incomplete" in result.stdout,
+                             "%s: the truncated checkpoint is passed over" % name)
+            compare(checks, name, reference, t.read_outputs(output))
 
-        # SIGTERM: a checkpoint and summary.json, exit status 2; then it resumes.
-        prm, output = t.write_prm(base, tmp, "sigterm", NO_CHECKPOINTS)
-        status, out = run_until(ljcz, prm, output, 1, n_steps // 3, signal.SIGTERM)
-        summary = json.load(open(os.path.join(output, "summary.json")))
-        checks.check(status == 2, "SIGTERM: exit status 2 (%d)" % status)
-        checks.check(summary["converged"] is False and "SIGTERM" in summary["message"]
-                     and summary["steps"] < n_steps,
-                     "SIGTERM: summary.json says why after %d steps: %s"
-                     % (summary["steps"], summary["message"]))
-        _, _, rows = t.read_outputs(output)
-        checks.check(len(rows) == summary["steps"] + 1,
-                     "SIGTERM: history.csv ends at the step summary.json names")
-
-        # Another problem: refused in one line naming the entry, outputs untouched.
-        history = open(os.path.join(output, "history.csv")).read()
-        changed, _ = t.write_prm(base, tmp, "changed", NO_CHECKPOINTS + (
-            "subsection Cohesive law\n subsection Lennard-Jones\n"
-            "  set Tensile strength = 1.1e6\n end\nend\n"))
-        result = resume(ljcz, output, 1, changed)
-        message = result.stderr.strip()
-        checks.check(result.returncode == 1 and len(message.splitlines()) == 1
-                     and "Cohesive law/Lennard-Jones/Tensile strength" in message,
-                     "another problem is refused in one line: %s" % message)
-        checks.check(open(os.path.join(output, "history.csv")).read() == history,
-                     "the refused resume leaves history.csv as it was")
-
-        result = resume(ljcz, output, 1)
-        checks.check(result.returncode == 0, "SIGTERM: resumed run exits 0 (%d %s)"
-                     % (result.returncode, result.stderr.strip()[-300:]))
-        compare(checks, "SIGTERM, resumed", references[1], t.read_outputs(output))
-
-        explicit_restarts(checks, ljcz, base, tmp, draw)
-        series_refused(checks, ljcz, tmp, base)
+        if ranks == 1:
+            serial_only(checks, ljcz, base, tmp, n_steps, reference)
+        explicit_restarts(checks, ljcz, base, tmp, draw, ranks)
+        if ranks == 1:
+            series_refused(checks, ljcz, tmp, base)
 
     return checks.report()
 
 
-def explicit_restarts(checks, ljcz, base, tmp, draw):
+def serial_only(checks, ljcz, base, tmp, n_steps, reference):
+    """SIGTERM, a resume with another problem, and the resume of the stopped run."""
+    # SIGTERM: a checkpoint and summary.json, exit status 2; then it resumes.
+    prm, output = t.write_prm(base, tmp, "sigterm", NO_CHECKPOINTS)
+    status, out = run_until(ljcz, prm, output, 1, n_steps // 3, signal.SIGTERM)
+    summary = json.load(open(os.path.join(output, "summary.json")))
+    checks.check(status == 2, "SIGTERM: exit status 2 (%d)" % status)
+    checks.check(summary["converged"] is False and "SIGTERM" in summary["message"]
+                 and summary["steps"] < n_steps,
+                 "SIGTERM: summary.json says why after %d steps: %s"
+                 % (summary["steps"], summary["message"]))
+    _, _, rows = t.read_outputs(output)
+    checks.check(len(rows) == summary["steps"] + 1,
+                 "SIGTERM: history.csv ends at the step summary.json names")
+
+    # Another problem: refused in one line naming the entry, outputs untouched.
+    history = open(os.path.join(output, "history.csv")).read()
+    changed, _ = t.write_prm(base, tmp, "changed", NO_CHECKPOINTS + (
+        "subsection Cohesive law\n subsection Lennard-Jones\n"
+        "  set Tensile strength = 1.1e6\n end\nend\n"))
+    result = resume(ljcz, output, 1, changed)
+    message = result.stderr.strip()
+    checks.check(result.returncode == 1 and len(message.splitlines()) == 1
+                 and "Cohesive law/Lennard-Jones/Tensile strength" in message,
+                 "another problem is refused in one line: %s" % message)
+    checks.check(open(os.path.join(output, "history.csv")).read() == history,
+                 "the refused resume leaves history.csv as it was")
+
+    result = resume(ljcz, output, 1)
+    checks.check(result.returncode == 0, "SIGTERM: resumed run exits 0 (%d %s)"
+                 % (result.returncode, result.stderr.strip()[-300:]))
+    compare(checks, "SIGTERM, resumed", reference, t.read_outputs(output))
+
+
+def explicit_restarts(checks, ljcz, base, tmp, draw, ranks):
     """The explicit solver, checkpointed at its history rows: killed at a row drawn at random
-    (serially and on 2 ranks) and resumed, it ends as the uninterrupted run to 1e-12; a
-    SIGHUP stops it with a checkpoint it resumes from."""
-    references = {}
-    for ranks in (1, 2):
-        prm, output = t.write_prm(base, tmp, "explicit-reference-np%d" % ranks,
-                                  EXPLICIT + EXPLICIT_CHECKPOINTS % 0)
-        line, environment = command(ljcz, [prm], ranks)
-        result = subprocess.run(line, capture_output=True, text=True, env=environment,
-                                timeout=600)
-        checks.check(result.returncode == 0, "explicit: uninterrupted run on %d rank(s) exits 0 "
-                     "(%d %s)" % (ranks, result.returncode, result.stderr.strip()[-300:]))
-        references[ranks] = t.read_outputs(output)
-    n_rows = len(references[1][2]) - 1
+    (serially or on 2 ranks) and resumed, it ends as the uninterrupted run to 1e-12; serially,
+    a SIGHUP stops it with a checkpoint it resumes from."""
+    prm, output = t.write_prm(base, tmp, "explicit-reference-np%d" % ranks,
+                              EXPLICIT + EXPLICIT_CHECKPOINTS % 0)
+    line, environment = command(ljcz, [prm], ranks)
+    result = subprocess.run(line, capture_output=True, text=True, env=environment,
+                            timeout=600)
+    checks.check(result.returncode == 0, "explicit: uninterrupted run on %d rank(s) exits 0 "
+                 "(%d %s)" % (ranks, result.returncode, result.stderr.strip()[-300:]))
+    reference = t.read_outputs(output)
+    n_rows = len(reference[2]) - 1
     checks.check(n_rows >= 20, "explicit: the reference run writes %d rows" % n_rows)
     # Past two checkpoints, in the first half of the run.
     first = 2 * EXPLICIT_ROWS_PER_CHECKPOINT + 1
-    for ranks in (1, 2):
-        row = draw.randrange(first, n_rows // 2)
-        name = "explicit-kill-np%d-row%d" % (ranks, row)
-        prm, output = t.write_prm(base, tmp, name,
-                                  EXPLICIT + EXPLICIT_CHECKPOINTS % EXPLICIT_CHECKPOINT_STEPS)
-        status, _ = run_until(ljcz, prm, output, ranks, row, signal.SIGKILL)
-        killed_at = history_rows(output)
-        checks.check(status != 0 and killed_at < n_rows,
-                     "%s: killed with %d rows in history.csv (status %d)"
-                     % (name, killed_at, status))
-        result = resume(ljcz, output, ranks)
-        checks.check(result.returncode == 0, "%s: resumed run exits 0 (%d %s)"
-                     % (name, result.returncode, result.stderr.strip()[-300:]))
-        compare(checks, name, references[ranks], t.read_outputs(output))
+    row = draw.randrange(first, n_rows // 2)
+    name = "explicit-kill-np%d-row%d" % (ranks, row)
+    prm, output = t.write_prm(base, tmp, name,
+                              EXPLICIT + EXPLICIT_CHECKPOINTS % EXPLICIT_CHECKPOINT_STEPS)
+    status, _ = run_until(ljcz, prm, output, ranks, row, signal.SIGKILL)
+    killed_at = history_rows(output)
+    checks.check(status != 0 and killed_at < n_rows,
+                 "%s: killed with %d rows in history.csv (status %d)"
+                 % (name, killed_at, status))
+    result = resume(ljcz, output, ranks)
+    checks.check(result.returncode == 0, "%s: resumed run exits 0 (%d %s)"
+                 % (name, result.returncode, result.stderr.strip()[-300:]))
+    compare(checks, name, reference, t.read_outputs(output))
+    if ranks > 1:
+        return
 
     # SIGHUP (a closed terminal) stops a run as SIGTERM does.
     prm, output = t.write_prm(base, tmp, "explicit-sighup", EXPLICIT + EXPLICIT_CHECKPOINTS % 0)
@@ -286,7 +293,7 @@ def explicit_restarts(checks, ljcz, base, tmp, draw):
     result = resume(ljcz, output, 1)
     checks.check(result.returncode == 0, "explicit, SIGHUP: resumed run exits 0 (%d %s)"
                  % (result.returncode, result.stderr.strip()[-300:]))
-    compare(checks, "explicit, SIGHUP, resumed", references[1], t.read_outputs(output))
+    compare(checks, "explicit, SIGHUP, resumed", reference, t.read_outputs(output))
 
 
 def series_refused(checks, ljcz, tmp, base):
