@@ -1,3 +1,4 @@
+#include <ljcz/base/number_text.h>
 #include <ljcz/output/history_recorder.h>
 
 #include <iomanip>
@@ -20,14 +21,6 @@ const std::vector<std::string> fixed_columns = {"step",
                                                 "dissipation_friction",
                                                 "newton_iterations",
                                                 "wall_seconds"};
-
-std::string
-scientific(const double value, const int digits)
-{
-  std::ostringstream text;
-  text << std::scientific << std::setprecision(digits) << value;
-  return text.str();
-}
 } // namespace
 
 HistoryRecorder::HistoryRecorder(const std::string              &file,

@@ -1,4 +1,5 @@
 #include <ljcz/base/binary_archive.h>
+#include <ljcz/base/number_text.h>
 #include <ljcz/model/lumped_mass.h>
 #include <ljcz/output/run_summary.h>
 #include <ljcz/solver/explicit_solver.h>
@@ -15,14 +16,6 @@ namespace ljcz
 {
 namespace
 {
-std::string
-scientific(const double value, const int digits = 4)
-{
-  std::ostringstream text;
-  text << std::scientific << std::setprecision(digits) << value;
-  return text.str();
-}
-
 std::string
 plain(const double value)
 {

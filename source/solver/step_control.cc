@@ -1,22 +1,13 @@
+#include <ljcz/base/number_text.h>
 #include <ljcz/solver/step_control.h>
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 namespace ljcz
 {
 namespace
 {
-std::string
-scientific(const double value)
-{
-  std::ostringstream text;
-  text << std::scientific << std::setprecision(3) << value;
-  return text.str();
-}
-
 /// Enlargements of the release of an energy step whose Newton solve cycles.
 constexpr unsigned int maximum_enlargements = 3;
 } // namespace
@@ -133,7 +124,7 @@ StepControl::after_success(const RecordedStep &step, const double work_scale)
     {
       set_mode(StepMode::dissipation);
       increment_energy = first_release(step.release, work_scale);
-      out << "    switching to dissipation control, increment " << scientific(increment_energy)
+      out << "    switching to dissipation control, increment " << scientific(increment_energy, 3)
           << " J" << std::endl;
     }
   else if (choice == Control::automatic && current == StepMode::dissipation && step.advance > 0. &&
@@ -176,7 +167,7 @@ StepControl::after_failure(const StepMode     step_mode,
       set_mode(StepMode::dissipation);
       increment_energy = first_release(last_release, work_scale);
       out << "    switching to dissipation control at a limit point, increment "
-          << scientific(increment_energy) << " J" << std::endl;
+          << scientific(increment_energy, 3) << " J" << std::endl;
       return true;
     }
   // Under the energy constraint, a Newton solve that keeps switching the same points
@@ -203,7 +194,7 @@ StepControl::after_failure(const StepMode     step_mode,
           increment_energy = std::min(release_at_first_cycle * std::pow(2., enlargements), largest);
           out << "    Newton cycles between loading and unloading branches: enlarging "
                  "the release to "
-              << scientific(increment_energy) << " J" << std::endl;
+              << scientific(increment_energy, 3) << " J" << std::endl;
           return true;
         }
       else if (enlargements > 0 && enlargements <= maximum_enlargements)
@@ -216,7 +207,7 @@ StepControl::after_failure(const StepMode     step_mode,
   double &size = increment(step_mode);
   size *= 0.5;
   ++n_cutbacks;
-  out << "    " << failure << ": cutting the increment to " << scientific(size) << std::endl;
+  out << "    " << failure << ": cutting the increment to " << scientific(size, 3) << std::endl;
   if (current == StepMode::dissipation && n_cutbacks >= 4)
     {
       // Near the end of the softening the constraint degenerates (no energy left).
