@@ -12,7 +12,7 @@ endfunction()
 # the given labels.
 function(ljcz_add_run_test name labels)
   add_test(NAME ${name}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py $<TARGET_FILE:ljcz> ${ARGN})
+           COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py $<TARGET_FILE:ljcz> ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
@@ -34,8 +34,11 @@ ljcz_add_cxx_test(solver_jacobian "unit;solver")
 ljcz_add_run_test(scene_mode_I "scene" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 ljcz_add_run_test(mpi_equals_serial "mpi" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 set_tests_properties(mpi_equals_serial PROPERTIES PROCESSORS 2)
-ljcz_add_run_test(checkpoint_restart "checkpoint;mpi;explicit" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
-set_tests_properties(checkpoint_restart PROPERTIES PROCESSORS 2)
+ljcz_add_run_test(checkpoint_restart "checkpoint;explicit" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+add_test(NAME checkpoint_restart_mpi
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_restart.py --parallel
+                 $<TARGET_FILE:ljcz> ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
+set_tests_properties(checkpoint_restart_mpi PROPERTIES LABELS "checkpoint;mpi;explicit" PROCESSORS 2)
 ljcz_add_run_test(scene_snapback "scene;path-following"
                   ${CMAKE_SOURCE_DIR}/prm/mode_I_snapback.prm)
 ljcz_add_run_test(stability_battery "stability" ${CMAKE_CURRENT_BINARY_DIR}/stability_battery.md)
@@ -48,8 +51,16 @@ ljcz_add_run_test(material_sweep "scene;friction"
 ljcz_add_run_test(scene_mesh "scene;mesh" ${CMAKE_SOURCE_DIR})
 ljcz_add_run_test(scene_scb "scene;mesh" ${CMAKE_SOURCE_DIR})
 ljcz_add_run_test(scene_tet_compliance "scene;mesh")
-ljcz_add_run_test(scene_ucs "scene;mesh;mpi;long" ${CMAKE_SOURCE_DIR})
-set_tests_properties(scene_ucs PROPERTIES PROCESSORS 2 TIMEOUT 3600)
+# The cylinder's serial run on one core, then on two the 2-rank run compared with it (it reads
+# the serial run's outputs, kept in the build tree).
+ljcz_add_run_test(scene_ucs "scene;mesh;long" ${CMAKE_SOURCE_DIR}
+                  ${CMAKE_CURRENT_BINARY_DIR}/scene_ucs)
+set_tests_properties(scene_ucs PROPERTIES TIMEOUT 3600 FIXTURES_SETUP ucs_serial_run)
+add_test(NAME scene_ucs_mpi
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scene_ucs.py --parallel
+                 $<TARGET_FILE:ljcz> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene_ucs)
+set_tests_properties(scene_ucs_mpi PROPERTIES LABELS "scene;mesh;mpi;long" PROCESSORS 2
+                     TIMEOUT 3600 FIXTURES_REQUIRED ucs_serial_run)
 
 # The command line a new user tries first.
 ljcz_add_run_test(command_line "unit;output" ${CMAKE_SOURCE_DIR}/prm)
@@ -65,12 +76,12 @@ list(FILTER LJCZ_SHIPPED_PRM EXCLUDE REGEX "/ucs\\.prm$")
 foreach(prm ${LJCZ_SHIPPED_PRM})
   get_filename_component(name ${prm} NAME_WE)
   add_test(NAME plot_${name}
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py $<TARGET_FILE:ljcz>
+           COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py $<TARGET_FILE:ljcz>
                    ${CMAKE_SOURCE_DIR}/scripts/plot.py ${prm})
   set_tests_properties(plot_${name} PROPERTIES LABELS "output;plot" SKIP_RETURN_CODE 77)
 endforeach()
 add_test(NAME plot_without_matplotlib
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py --without-matplotlib
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_outputs.py --without-matplotlib
                  ${CMAKE_SOURCE_DIR}/scripts/plot.py)
 set_tests_properties(plot_without_matplotlib PROPERTIES LABELS "output;plot")
 
@@ -82,8 +93,8 @@ set_tests_properties(mpi_equals_serial_explicit PROPERTIES PROCESSORS 2)
 # The repository stands on its own (issue 15): every path and document section a file cites
 # exists in it, and doc/parameters.md is what --print-parameters prints today.
 add_test(NAME doc_references
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_references.py ${CMAKE_SOURCE_DIR})
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/doc_references.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(doc_references PROPERTIES LABELS "doc")
 add_test(NAME parameters_doc
-         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/parameters_doc.py $<TARGET_FILE:ljcz> --check)
+         COMMAND ${LJCZ_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/parameters_doc.py $<TARGET_FILE:ljcz> --check)
 set_tests_properties(parameters_doc PROPERTIES LABELS "doc")
