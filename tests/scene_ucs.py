@@ -18,8 +18,8 @@ scene_ucs, whose run it reads):
   column within 1e-8 of its largest value (100 times the prm's Newton tolerance), the same
   steps, each within one Newton iteration.
 
-Cost: 37 s the two runs on 2 quiet cores; the serial one 20-23 s alone (MUMPS on OpenBLAS's
-two threads, under a load of 2-4 from other jobs). With scene_mesh the longest tests, hence
+Cost in the suite on 2 quiet cores: 37 s the serial run (it holds one slot, while MUMPS runs
+on OpenBLAS's two threads), 12 s the parallel one; the serial one 20-23 s alone. With scene_mesh the longest tests, hence
 the label `long`. MUMPS keeps OpenBLAS's
 threads: under OPENBLAS_NUM_THREADS=1 the runs agree to 1e-11 until the step before the
 peak, and at the peak step the 2-rank run takes another Newton path (11 iterations against
