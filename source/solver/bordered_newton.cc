@@ -95,8 +95,8 @@ BorderedNewton<dim, VectorType>::solve(
       if (!std::isfinite(result.residual))
         return result;
       if (constraints_met && (it > 0 || !update_once) &&
-          result.residual <= std::max(parameters.residual_tolerance * scale,
-                                      system.roundoff_floor()))
+          result.residual <=
+              std::max(parameters.residual_tolerance * scale, system.roundoff_floor()))
         {
           result.converged  = true;
           result.iterations = it;

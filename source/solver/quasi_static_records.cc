@@ -51,7 +51,7 @@ QuasiStaticSolver<dim, VectorType>::serialize(Archive &archive)
   for (VectorType *vector : {&x_committed, &x_change})
     {
       std::vector<double> values(vector->begin(), vector->end());
-      archive &values;
+      archive            &values;
       if constexpr (Archive::loading)
         {
           AssertThrow(values.size() == std::size_t(vector->end() - vector->begin()),
@@ -105,10 +105,10 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const Ne
   CohesiveInterface<dim> &interface = dg.interface();
   interface.commit();
   const unsigned int k = stage.load;
-  x_change = x;
+  x_change             = x;
   x_change -= x_committed;
   change_increment = step_was_displacement ? loads[k] - ledger.committed_factors()[k] : 0.;
-  x_committed = x;
+  x_committed      = x;
 
   travelled += std::abs(loads[k] - ledger.committed_factors()[k]);
   ledger.commit(loads, current_conjugates());

@@ -120,8 +120,8 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
       const bool cycled = !result.converged && result.branches_cycled;
       // Retry with secant tangents in softening before cutting the step back; not where the
       // load factor is prescribed: there a failure is a snap-back or too long a step, and
-      // none of the 117 such retries of the test suite converged (energy and measure steps:
-      // 43 of 151).
+      // none of the 117 such retries of the test suite (scene_ucs aside) converged; of the
+      // energy and measure steps' retries 43 of 91 did.
       if (!result.converged && step_mode != StepMode::displacement)
         {
           restore();
@@ -144,7 +144,7 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
           recorded.force_before       = figures.force;
           recorded.dissipation_before = figures.dissipation_cohesive;
           step_release                = ledger.release_since_commit(loads, current_conjugates());
-          step_was_displacement = constraint == nullptr;
+          step_was_displacement       = constraint == nullptr;
           record_step(stage, result);
           recorded.force_after       = figures.force;
           recorded.dissipation_after = figures.dissipation_cohesive;
