@@ -100,14 +100,16 @@ QuasiStaticSolver<dim, VectorType>::resume(const std::string &state)
 
 template <int dim, class VectorType>
 void
-QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &stage, const NewtonResult &result)
+QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage    &stage,
+                                                const NewtonResult &result,
+                                                const bool          displacement_step)
 {
   CohesiveInterface<dim> &interface = dg.interface();
   interface.commit();
   const unsigned int k = stage.load;
   x_change             = x;
   x_change -= x_committed;
-  change_increment = step_was_displacement ? loads[k] - ledger.committed_factors()[k] : 0.;
+  change_increment = displacement_step ? loads[k] - ledger.committed_factors()[k] : 0.;
   x_committed      = x;
 
   travelled += std::abs(loads[k] - ledger.committed_factors()[k]);
@@ -217,9 +219,9 @@ QuasiStaticSolver<dim, VectorType>::summary(const std::string &scene, const bool
 #define LJCZ_INSTANTIATE(dim, VectorType)                                                          \
   template bool         QuasiStaticSolver<dim, VectorType>::checkpoint_or_stop();                  \
   template unsigned int QuasiStaticSolver<dim, VectorType>::resume(const std::string &);           \
-  template void         QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage &,         \
-                                                                const NewtonResult &);     \
-  template void         QuasiStaticSolver<dim, VectorType>::write_fields();                        \
+  template void         QuasiStaticSolver<dim, VectorType>::record_step(                           \
+      const LoadStage &, const NewtonResult &, bool);                                      \
+  template void       QuasiStaticSolver<dim, VectorType>::write_fields();                          \
   template JsonObject QuasiStaticSolver<dim, VectorType>::summary(const std::string &, bool) const;
 LJCZ_INSTANTIATE(2, dealii::Vector<double>)
 LJCZ_INSTANTIATE(3, dealii::Vector<double>)

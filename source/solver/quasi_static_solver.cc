@@ -144,8 +144,7 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
           recorded.force_before       = figures.force;
           recorded.dissipation_before = figures.dissipation_cohesive;
           step_release                = ledger.release_since_commit(loads, current_conjugates());
-          step_was_displacement       = constraint == nullptr;
-          record_step(stage, result);
+          record_step(stage, result, constraint == nullptr);
           recorded.force_after       = figures.force;
           recorded.dissipation_after = figures.dissipation_cohesive;
           recorded.release           = step_release;

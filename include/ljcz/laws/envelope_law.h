@@ -303,12 +303,9 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       const auto [g, dg] = trial[largest_opening] > kappa_n
                                ? shear_strength_factor(trial[largest_opening])
                                : old_factor;
-      // Where the slip does not push kappa_s the difference is 0 exactly: not evaluated.
       trial[shear_dissipated] =
           old[shear_dissipated] + (g_old - g) * sliding.energy +
-          (trial[largest_slip] > kappa_s
-               ? g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s))
-               : 0.);
+          g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
       // While the opening pushes kappa_n, T_s = g(dn) secant slip also varies with dn (at
       // dn = kappa_n the slope of the loading side, as for the normal curve).
       if (dn >= 0. && dn >= kappa_n)

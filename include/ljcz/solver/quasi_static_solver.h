@@ -162,9 +162,10 @@ private:
   Verdict
   review(const LoadStage &stage, double direction, bool converged, std::string &rejection);
 
-  /// Commit the step just computed and write its history row.
+  /// Commit the step just computed and write its history row; `displacement_step`: was it
+  /// solved without a path constraint (so that the next step may be predicted from it)?
   void
-  record_step(const LoadStage &stage, const NewtonResult &result);
+  record_step(const LoadStage &stage, const NewtonResult &result, bool displacement_step);
 
   /// Write the fields of the last converged state as frame `frame`.
   void
@@ -231,8 +232,6 @@ private:
   /// was a displacement step of the current stage (else 0): the next one's prediction.
   VectorType x_change;
   double     change_increment = 0.;
-  /// Set before a step is recorded: was it a displacement step (no path constraint)?
-  bool step_was_displacement = false;
   /// The load factors of the state being computed.
   std::vector<double> loads;
   /// The model's measures (history columns; 'two-point' controls the first) as
