@@ -16,12 +16,18 @@ scene_ucs, whose run it reads):
   figure to mean anything against the experiment, the check catches unintended changes);
 - 2 ranks equal 1 rank up to the peak (the parallel run stops there): every history
   column within 1e-8 of its largest value (100 times the prm's Newton tolerance), the same
-  steps, each within one Newton iteration.
+  steps, each within one Newton iteration, in every row before the peak step. The peak
+  step itself is not compared: it is the first step of the run reached after failed
+  attempts (energy steps whose Newton solve cycles, cut back twice), and which attempt
+  converges, and where, hangs on the round-off of the failed ones, which the 2-rank sparse
+  solve does not repeat. Measured in 1 of 3-4 runs: the 2-rank run's peak step took 10 iterations to
+  another load (0.5867 against 0.5983 mm of platen travel), every earlier row within 1.1e-11
+  and the same iterations.
 
-Cost in the suite on 2 quiet cores: 37 s the serial run (it holds one slot, while MUMPS runs
-on OpenBLAS's two threads), 12 s the parallel one; the serial one 20-23 s alone. With scene_mesh the longest tests, hence
-the label `long`. MUMPS keeps OpenBLAS's
-threads: under OPENBLAS_NUM_THREADS=1 the runs agree to 1e-11 until the step before the
+Cost in the suite on 2 quiet cores: 37-43 s the serial run (it holds one slot, while MUMPS
+runs on OpenBLAS's two threads), 12-13 s the parallel one; the serial one 20-23 s alone. With
+scene_mesh the longest tests, hence the label `long`. MUMPS keeps OpenBLAS's threads: under
+OPENBLAS_NUM_THREADS=1 the runs agree to 1e-11 until the step before the
 peak, and at the peak step the 2-rank run takes another Newton path (11 iterations against
 5, friction dissipation 2.4e-2 apart).
 """
@@ -33,11 +39,11 @@ import sys
 
 import ljcz_testing as t
 
-# Peak axial stress of the 20 mm mesh, Pa, from prm/ucs.prm as committed (35.589 MPa at
-# 3.736 per mille; benchmarks/ucs_mesh_study.py prints it). 35.510 MPa before the
-# displacement-controlled steps started from a fresh tangent: the same curve, its peak
-# sampled by other steps.
-REFERENCE_PEAK = 35.59e6
+# Peak axial stress of the 20 mm mesh, Pa, from prm/ucs.prm as committed (35.610 MPa at
+# 3.739 per mille; benchmarks/ucs_mesh_study.py prints it). 35.589 MPa before displacement
+# steps started from a prediction, 35.510 MPa before they started from a fresh tangent: the
+# same curve, its peak sampled by other steps.
+REFERENCE_PEAK = 35.61e6
 AREA = math.pi * 0.04 ** 2
 HEIGHT = 0.16
 TOLERANCE = 1e-8
@@ -119,15 +125,15 @@ def parallel(checks, ljcz, root, directory):
         return
     _, header2, rows2 = results
     if checks.check(len(rows2) == k + 1, "2 ranks reach the peak row (%d rows)" % len(rows2)):
-        worst, where = t.largest_relative_difference(header, rows[:k + 1], rows2[:k + 1],
+        worst, where = t.largest_relative_difference(header, rows[:k], rows2[:k],
                                                      ("wall_seconds", "newton_iterations"))
-        checks.check(worst <= TOLERANCE, "2 ranks vs 1 up to the peak: %.2e (%s; limit %g)"
+        checks.check(worst <= TOLERANCE, "2 ranks vs 1 before the peak step: %.2e (%s; limit %g)"
                      % (worst, where, TOLERANCE))
         # A count, not a figure: where faces switch between stick and slip, the last
         # iterate of a step lands on either side of the residual tolerance depending on
         # rounding (the peak step took 5 iterations on one rank and 6 on two, every
         # figure equal to 2e-9), so a step may take one iteration more or less.
-        iterations = [t.column(header, r[:k + 1], "newton_iterations") for r in (rows, rows2)]
+        iterations = [t.column(header, r[:k], "newton_iterations") for r in (rows, rows2)]
         spread = max(abs(a - b) for a, b in zip(*iterations))
         checks.check(spread <= 1, "Newton iterations per step on 2 ranks within one of 1 rank's "
                      "(largest difference %d)" % spread)
