@@ -153,7 +153,7 @@ def main():
         ("G_II = 0", dict(lj={"Mode II fracture energy": "0"}), ["Mode II fracture energy"], "0"),
         ("G_II = -1000", dict(lj={"Mode II fracture energy": "-1000"}), ["Mode II fracture energy"], "-1000"),
         ("G_II and Shear strength",
-         dict(lj={"Mode II fracture energy": "1000", "Shear strength": "500000"}),
+         dict(lj={"Mode II fracture energy": "2000", "Shear strength": "500000"}),
          ["Shear strength", "Mode II fracture energy"], "500000"),
         ("unknown law (Model = linear)", dict(model="linear"), ["Model"], "linear"),
         ("Friction angle = 90", dict(lj={"Friction angle": "90"}), ["Friction angle"], "90"),

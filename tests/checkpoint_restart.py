@@ -25,7 +25,8 @@ Also: a SIGTERM ends the run with exit status 2 and a summary.json that says so
 (converged false, the signal named), and resuming it ends as the uninterrupted run; a
 resume whose prm changes an entry of the problem is refused with one line naming the
 entry, leaving the outputs as they were; a truncated newest checkpoint (a kill while it
-was written) makes the resume fall back to the one before, with the same result.
+was written) makes the resume fall back to the one before, with the same result; a run
+whose law is given by its Shear strength resumes from its checkpoints' parameters.prm alone.
 """
 
 import json
@@ -248,6 +249,28 @@ def serial_only(checks, ljcz, base, tmp, n_steps, reference):
     checks.check(result.returncode == 0, "SIGTERM: resumed run exits 0 (%d %s)"
                  % (result.returncode, result.stderr.strip()[-300:]))
     compare(checks, "SIGTERM, resumed", reference, t.read_outputs(output))
+
+    # A law given by its Shear strength instead of its G_II: parameters.prm, which writes
+    # every entry (G_II at its default too), is enough to resume it.
+    shear_strength = ("subsection Cohesive law\n subsection Lennard-Jones\n"
+                      "  set Shear strength = 4e6\n end\nend\n")
+    without_G_II = os.path.join(tmp, "without-G_II.prm")
+    with open(base) as source, open(without_G_II, "w") as target:
+        target.writelines(line for line in source if "Mode II fracture energy" not in line)
+    base = without_G_II
+    prm, output = t.write_prm(base, tmp, "shear-strength", NO_CHECKPOINTS + shear_strength)
+    result = subprocess.run([ljcz, prm], capture_output=True, text=True, timeout=600)
+    checks.check(result.returncode == 0, "Shear strength: uninterrupted run exits 0 (%d %s)"
+                 % (result.returncode, result.stderr.strip()[-300:]))
+    strength_reference = t.read_outputs(output)
+    prm, output = t.write_prm(base, tmp, "shear-strength-kill",
+                              CHECKPOINTS % INTERVAL + shear_strength)
+    run_until(ljcz, prm, output, 1, strength_reference[0]["steps"] // 2, signal.SIGKILL)
+    result = resume(ljcz, output, 1)
+    if checks.check(result.returncode == 0,
+                    "Shear strength: resumed from parameters.prm alone, exits 0 (%d %s)"
+                    % (result.returncode, result.stderr.strip()[-300:])):
+        compare(checks, "Shear strength, resumed", strength_reference, t.read_outputs(output))
 
 
 def explicit_restarts(checks, ljcz, base, tmp, draw, ranks):

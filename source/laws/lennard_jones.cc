@@ -12,6 +12,9 @@ namespace
 {
 using namespace LennardJonesPotential;
 
+/// The declared default of "Mode II fracture energy" (as text: ParameterHandler keeps it so).
+const std::string mode_II_default = "1000";
+
 /// Root of a function that changes sign once on [lo, hi], to machine precision.
 double
 bisect(const std::function<double(double)> &function, double lo, double hi)
@@ -221,10 +224,11 @@ LennardJones<dim>::declare_parameters(dealii::ParameterHandler &prm)
       Double(0.),
       "G_I: the area under the normal traction up to the cut-off [J/m^2]; range > 0.");
   prm.declare_entry("Mode II fracture energy",
-                    "1000",
+                    mode_II_default,
                     Double(0.),
                     "G_II: the area under the shear traction up to the cut-off [J/m^2]; range > 0. "
-                    "Give either this or 'Shear strength', never both.",
+                    "Give either this or 'Shear strength', never both (with a Shear "
+                    "strength, this entry at its default is taken as not given).",
                     true);
   prm.declare_entry(
       "Shear strength",
@@ -262,6 +266,8 @@ LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm,
   // Which of the two shear inputs the file set: only entries declared as
   // mandatory are tracked, and ParameterHandler reports the unset ones by
   // their mangled path (non-alphanumerics as _xx hex codes, subsections joined by '.').
+  // A G_II at its default value counts as not given: a checkpoint's parameters.prm
+  // writes every entry, and `ljcz --resume <directory>` reads it back.
   const auto was_set = [&prm, &path](const std::string &entry) {
     std::string mangled;
     for (const char c : path + "/" + entry)
@@ -288,7 +294,8 @@ LennardJones<dim>::parse_parameters(dealii::ParameterHandler &prm,
 
   check_entry(tensile_strength > 0., path + "/Tensile strength", tensile_strength, "> 0 (Pa)");
   check_entry(mode_I_energy > 0., path + "/Mode I fracture energy", mode_I_energy, "> 0 (J/m^2)");
-  check_entry(!(tau_max > 0. && was_set("Mode II fracture energy")),
+  check_entry(!(tau_max > 0. && was_set("Mode II fracture energy") &&
+                prm.get("Mode II fracture energy") != mode_II_default),
               path + "/Shear strength",
               tau_max,
               "0 when 'Mode II fracture energy' is given (give one of the two, not both)");
