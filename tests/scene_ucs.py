@@ -8,7 +8,9 @@ prm/ucs.prm on meshes/ucs_cylinder_20mm.msh (meshes/ucs_cylinder.geo at 20 mm), 
 its peak serially into <run directory>/np1 (ctest: scene_ucs, one core), then with
 --parallel on 2 MPI ranks to that run's peak (ctest: scene_ucs_mpi, two cores, after
 scene_ucs, whose run it reads):
-- the run gets through the peak (the force falls after it), no NaN in history.csv;
+- the run gets through the peak (the force falls after it, to 90 % of the peak), no NaN in
+  history.csv, and every step past the peak dissipates (the faces fail; the cylinder does
+  not unload elastically, which the default energy measure let it do);
 - the energy balance (work summed from history.csv against elastic + interface energy +
   dissipations) within the path following's Energy tolerance;
 - the peak stress within 5 % of REFERENCE_PEAK, committed from a run of this mesh (it is
@@ -57,7 +59,7 @@ def peak_row(header, rows):
 def run(checks, ljcz, root, directory, ranks, extra=""):
     """prm/ucs.prm on the 20 mm mesh in directory/np<ranks>; its outputs, or None if it failed."""
     settings = ("subsection Mesh\n set File = %s\nend\n"
-                "subsection Path following\n set Stop force fraction = 0.8\nend\n"
+                "subsection Path following\n set Stop force fraction = 0.9\nend\n"
                 % os.path.join(root, "meshes", "ucs_cylinder_20mm.msh"))
     prm, output = t.write_prm(os.path.join(root, "prm", "ucs.prm"), directory, "np%d" % ranks,
                               settings + extra)
@@ -105,6 +107,18 @@ def serial(checks, ljcz, root, directory):
                  % (", ".join("%s %.4g" % (n, figures[n]["value"])
                               for n in ("fracture_plane_angle", "fracture_plane_thickness"))
                     if present else "missing"))
+    # Past the peak the force falls because faces fail, not because the cylinder unloads
+    # elastically: every step after the peak dissipates (cohesive plus friction) at least
+    # 1 % of the largest step dissipation of the run. Under the release measure the steps
+    # from the third after the peak on unloaded the cylinder, each dissipating 1e-4 J of
+    # friction against 0.1 J in the steps before (doc/ucs.md).
+    dissipated = [a + b for a, b in zip(t.column(header, rows, "dissipation_cohesive"),
+                                        t.column(header, rows, "dissipation_friction"))]
+    per_step = [b - a for a, b in zip(dissipated, dissipated[1:])]
+    after = per_step[k:]
+    checks.check(after and min(after) >= 0.01 * max(per_step),
+                 "every step past the peak dissipates: at least %.3g J against %.3g J at most"
+                 % (min(after) if after else 0., max(per_step)))
     inputs = t.Inputs(ljcz, os.path.join(root, "prm", "ucs.prm"))
     tolerance = inputs.number("Path following/Energy tolerance")
     balance = t.energy_balance_error(header, rows, [("platen_displacement", "platen_force")])

@@ -8,6 +8,8 @@
 // branch. Compared on the cohesive part (tangent minus the constant bulk
 // matrix), relative to its Frobenius norm: 1e-6. Step h = 1e-5 of the law's
 // length l: truncation (h/l)^2 ~ 1e-10, round-off eps |f| / (h k) ~ 1e-9.
+// Likewise the linearisation of the interface's dissipation (energy steps' constraint
+// under 'Energy measure = dissipation') against central differences of the dissipation.
 
 #include "dg_fixture.h"
 #include "test_tools.h"
@@ -62,13 +64,13 @@ void
 check_jacobian(const double friction_angle, const bool compression, const double slide)
 {
   test::BlockOptions options;
-  options.width         = 0.1;
-  options.height        = 0.2;
-  options.cells_x       = 2;
-  options.cells_y       = 2;
-  options.clamped       = true;
-  const auto      law   = test::default_law(friction_angle);
-  auto            model = test::make_block(options, law);
+  options.width                = 0.1;
+  options.height               = 0.2;
+  options.cells_x              = 2;
+  options.cells_y              = 2;
+  options.clamped              = true;
+  const auto             law   = test::default_law(friction_angle);
+  auto                   model = test::make_block(options, law);
   LinearSolverParameters klu;
   klu.direct_solver = "Amesos_Klu";
   SparseSystem<2> system(*model, klu);
@@ -151,6 +153,59 @@ check_jacobian(const double friction_angle, const bool compression, const double
               slide,
               relative);
   CHECK_LE(relative, 1e-6);
+
+  // The linearisation of the interface's dissipation (the constraint of energy steps
+  // under 'Energy measure = dissipation') against central differences of the
+  // dissipation itself, over the free dofs and the load factor. Its own forward
+  // differences step 1e-6 of the peak opening or slip: truncation about that times the
+  // jump's scale over the curve's (1e-6 x peak / (cut-off - peak)), round-off eps over
+  // 1e-6; so 1e-5 of the gradient's norm.
+  system.evaluate(x, loads, true);
+  SparseSystem<2>::VectorType a;
+  std::vector<double>         b;
+  system.dissipation_functional(a, b);
+  const MPI_Comm comm       = model->communicator();
+  const auto     dissipated = [&](const SparseSystem<2>::VectorType &state,
+                              const std::vector<double>         &at) {
+    system.evaluate(state, at, false);
+    return model->interface().dissipation_since_commit(comm);
+  };
+  double d_error2 = 0., d_norm2 = 0.;
+  for (unsigned int j = 0; j < dofs.n_dofs(); ++j)
+    {
+      if (prescribed[j])
+        continue;
+      shifted = x;
+      shifted[j] += h;
+      const double plus = dissipated(shifted, loads);
+      shifted           = x;
+      shifted[j] -= h;
+      const double numeric = (plus - dissipated(shifted, loads)) / (2. * h);
+      d_error2 += (a[j] - numeric) * (a[j] - numeric);
+      d_norm2 += a[j] * a[j];
+    }
+  std::vector<double> up = loads, down = loads;
+  up[0] += h;
+  down[0] -= h;
+  const double by_load = (dissipated(x, up) - dissipated(x, down)) / (2. * h);
+  d_error2 += (b[0] - by_load) * (b[0] - by_load);
+  d_norm2 += b[0] * b[0];
+  // Sticking points dissipate nothing, and neither does a perturbation of their jump.
+  const double total = dissipated(x, loads);
+  if (friction_angle > 0. && slide == 0.)
+    {
+      std::printf("  dissipation %.3e J/m, |a, b| = %.3e, |FD| = %.3e\n",
+                  total,
+                  std::sqrt(d_norm2),
+                  std::sqrt(d_error2));
+      CHECK(total == 0. && d_norm2 == 0. && d_error2 == 0.);
+      return;
+    }
+  std::printf("  dissipation %.3e J/m: |a, b - FD| / |a, b| = %.3e\n",
+              total,
+              std::sqrt(d_error2 / d_norm2));
+  CHECK(total > 0. && d_norm2 > 0.);
+  CHECK_LE(std::sqrt(d_error2 / d_norm2), 1e-5);
 }
 } // namespace
 

@@ -238,6 +238,45 @@ CohesiveInterface<dim>::peak_crossing(const double aim, MPI_Comm communicator) c
 }
 
 template <int dim>
+double
+CohesiveInterface<dim>::dissipation_since_commit(MPI_Comm communicator) const
+{
+  double local = 0.;
+  for (unsigned int p = 0; p < weights.size(); ++p)
+    local += weights[p] * (trial[p].dissipation_cohesive + trial[p].dissipation_friction -
+                           committed[p].dissipation_cohesive - committed[p].dissipation_friction);
+  return dealii::Utilities::MPI::sum(local, communicator);
+}
+
+template <int dim>
+void
+CohesiveInterface<dim>::dissipation_gradients(std::vector<dealii::Tensor<1, dim>> &gradients) const
+{
+  constexpr double relative_step = 1e-6;
+  gradients.resize(weights.size());
+  PointState perturbed;
+  Response   response;
+  for (unsigned int p = 0; p < weights.size(); ++p)
+    {
+      const CohesiveLaws::CohesiveLaw<dim> &law = *face_law[p / n_q];
+      const double dissipated = trial[p].dissipation_cohesive + trial[p].dissipation_friction;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double           scale = d == 0 || !(law.figures().peak_slip > 0.)
+                                             ? law.figures().peak_opening
+                                             : law.figures().peak_slip;
+          const double           step = (jumps[p][d] < 0. ? -relative_step : relative_step) * scale;
+          dealii::Tensor<1, dim> jump = jumps[p];
+          jump[d] += step;
+          law.evaluate(jump, committed[p], perturbed, response);
+          gradients[p][d] =
+              weights[p] *
+              (perturbed.dissipation_cohesive + perturbed.dissipation_friction - dissipated) / step;
+        }
+    }
+}
+
+template <int dim>
 InterfaceTotals
 CohesiveInterface<dim>::totals(MPI_Comm communicator) const
 {

@@ -215,6 +215,36 @@ CondensedSystem<dim>::jump_functional(const unsigned int            point,
 
 template <int dim>
 void
+CondensedSystem<dim>::dissipation_functional(VectorType &a, std::vector<double> &b) const
+{
+  std::vector<dealii::Tensor<1, dim>> local;
+  dg.interface().dissipation_gradients(local);
+  std::vector<double> flat(local.size() * dim);
+  for (unsigned int p = 0; p < local.size(); ++p)
+    for (unsigned int d = 0; d < dim; ++d)
+      flat[p * dim + d] = local[p][d];
+  const std::vector<double> gradients = unknowns.all_points(flat, dim);
+  a.reinit(unknowns.size());
+  b.assign(n_loads, 0.);
+  for (unsigned int point = 0; point < unknowns.n_points(); ++point)
+    {
+      dealii::Tensor<1, dim> gradient;
+      for (unsigned int d = 0; d < dim; ++d)
+        gradient[d] = gradients[point * dim + d];
+      for (unsigned int j = 0; j < unknowns.dofs_per_face(); ++j)
+        {
+          const DofSource &source = unknowns.source(point, j);
+          const double     weight = unknowns.basis(point, j) * gradient;
+          if (source.slot >= 0)
+            a[source.slot] += weight;
+          else
+            b[source.load] += weight * source.value;
+        }
+    }
+}
+
+template <int dim>
+void
 CondensedSystem<dim>::measure_functional(const unsigned int   measure,
                                          VectorType          &a,
                                          std::vector<double> &b) const

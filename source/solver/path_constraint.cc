@@ -201,10 +201,56 @@ EnergyReleaseConstraint<dim, VectorType>::scale() const
   return std::abs(increment);
 }
 
+template <int dim, class VectorType>
+DissipationConstraint<dim, VectorType>::DissipationConstraint(
+    const unsigned int            load,
+    const CohesiveInterface<dim> &interface,
+    const MPI_Comm                communicator,
+    const double                  increment)
+    : PathConstraint<dim, VectorType>(load), interface(interface), communicator(communicator),
+      increment(increment)
+{
+}
+
+template <int dim, class VectorType>
+double
+DissipationConstraint<dim, VectorType>::value(const System &,
+                                              const VectorType &,
+                                              const std::vector<double> &) const
+{
+  return interface.dissipation_since_commit(communicator) - increment;
+}
+
+template <int dim, class VectorType>
+double
+DissipationConstraint<dim, VectorType>::tolerance(const System &,
+                                                  const VectorType &,
+                                                  const std::vector<double> &) const
+{
+  return increment_fraction * std::abs(increment);
+}
+
+template <int dim, class VectorType>
+void
+DissipationConstraint<dim, VectorType>::linearize(const System        &system,
+                                                  VectorType          &a,
+                                                  std::vector<double> &b) const
+{
+  system.dissipation_functional(a, b);
+}
+
+template <int dim, class VectorType>
+double
+DissipationConstraint<dim, VectorType>::scale() const
+{
+  return std::abs(increment);
+}
+
 #define LJCZ_INSTANTIATE(dim, Vector)                                                              \
   template class ForceConstraint<dim, Vector>;                                                     \
   template class MeasureConstraint<dim, Vector>;                                                   \
-  template class EnergyReleaseConstraint<dim, Vector>;
+  template class EnergyReleaseConstraint<dim, Vector>;                                             \
+  template class DissipationConstraint<dim, Vector>;
 LJCZ_INSTANTIATE(2, dealii::Vector<double>)
 LJCZ_INSTANTIATE(3, dealii::Vector<double>)
 LJCZ_INSTANTIATE(2, dealii::TrilinosWrappers::MPI::Vector)

@@ -143,7 +143,10 @@ QuasiStaticSolver<dim, VectorType>::run_stage(const LoadStage &stage)
           recorded.advance            = direction * (loads[k] - ledger.committed_factors()[k]);
           recorded.force_before       = figures.force;
           recorded.dissipation_before = figures.dissipation_cohesive;
-          step_release                = ledger.release_since_commit(loads, current_conjugates());
+          step_release =
+              stepping.energy_measure == PathFollowingParameters::EnergyMeasure::dissipation
+                  ? dg.interface().dissipation_since_commit(dg.communicator()) * thickness
+                  : ledger.release_since_commit(loads, current_conjugates());
           record_step(stage, result, constraint == nullptr);
           recorded.force_after       = figures.force;
           recorded.dissipation_after = figures.dissipation_cohesive;
@@ -265,9 +268,12 @@ QuasiStaticSolver<dim, VectorType>::plan_step(const LoadStage &stage,
     return displacement_step();
   if (control.mode() == StepMode::dissipation)
     {
-      step_mode = StepMode::dissipation;
-      return std::make_unique<EnergyReleaseConstraint<dim, VectorType>>(
-          k, ledger, control.increment(StepMode::dissipation) / thickness);
+      step_mode            = StepMode::dissipation;
+      const double release = control.increment(StepMode::dissipation) / thickness;
+      if (stepping.energy_measure == PathFollowingParameters::EnergyMeasure::dissipation)
+        return std::make_unique<DissipationConstraint<dim, VectorType>>(
+            k, dg.interface(), dg.communicator(), release);
+      return std::make_unique<EnergyReleaseConstraint<dim, VectorType>>(k, ledger, release);
     }
 
   VectorType          gradient;

@@ -163,6 +163,17 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
                     "bulk) reaches its peak within a small fraction of the load factor, so this, "
                     "not Peak resolution, resolves its peak: the peak traction is then sampled "
                     "to about 0.4 x (this value)^2 of the strength [-]; range > 0.");
+  prm.declare_entry(
+      "Energy measure",
+      "release",
+      Patterns::Selection("release|dissipation"),
+      "What an energy step (control 'dissipation', or 'automatic' past a peak) prescribes: "
+      "'release', the energy (Q0 dP - P0 dQ) / 2 the loads release, which is what the "
+      "faces dissipate where they unload along the secant; 'dissipation', the energy the "
+      "cohesive faces dissipate as their laws count it (cohesive and friction). Where most "
+      "faces are still on the nonlinear rise of their law (every face cohesive, as in "
+      "prm/ucs.prm), the release counts recoverable energy too, and an elastic unloading of "
+      "the whole body meets it: there 'dissipation' follows the fracture.");
   prm.declare_entry("Initial dissipation increment",
                     "0.005",
                     Patterns::Double(0.),
@@ -253,21 +264,23 @@ void
 PathFollowingParameters::parse_parameters(ParameterHandler &prm)
 {
   prm.enter_subsection("Path following");
-  const std::string chosen      = prm.get("Control");
-  control                       = chosen == "opening"       ? Control::opening
-                                  : chosen == "slip"        ? Control::slip
-                                  : chosen == "two-point"   ? Control::two_point
-                                  : chosen == "dissipation" ? Control::dissipation
-                                  : chosen == "automatic"   ? Control::automatic
-                                                            : Control::displacement;
-  initial_increment             = prm.get_double("Initial increment");
-  minimum_increment             = prm.get_double("Minimum increment");
-  maximum_increment             = prm.get_double("Maximum increment");
-  maximum_steps                 = prm.get_integer("Maximum steps");
-  maximum_cutbacks              = prm.get_integer("Maximum cutbacks");
-  target_iterations             = prm.get_integer("Target iterations");
-  peak_resolution               = prm.get_double("Peak resolution");
-  peak_overshoot                = prm.get_double("Peak overshoot");
+  const std::string chosen = prm.get("Control");
+  control                  = chosen == "opening"       ? Control::opening
+                             : chosen == "slip"        ? Control::slip
+                             : chosen == "two-point"   ? Control::two_point
+                             : chosen == "dissipation" ? Control::dissipation
+                             : chosen == "automatic"   ? Control::automatic
+                                                       : Control::displacement;
+  initial_increment        = prm.get_double("Initial increment");
+  minimum_increment        = prm.get_double("Minimum increment");
+  maximum_increment        = prm.get_double("Maximum increment");
+  maximum_steps            = prm.get_integer("Maximum steps");
+  maximum_cutbacks         = prm.get_integer("Maximum cutbacks");
+  target_iterations        = prm.get_integer("Target iterations");
+  peak_resolution          = prm.get_double("Peak resolution");
+  peak_overshoot           = prm.get_double("Peak overshoot");
+  energy_measure           = prm.get("Energy measure") == "dissipation" ? EnergyMeasure::dissipation
+                                                                        : EnergyMeasure::release;
   initial_dissipation_increment = prm.get_double("Initial dissipation increment");
   maximum_dissipation_increment = prm.get_double("Maximum dissipation increment");
   stop_force_fraction           = prm.get_double("Stop force fraction");

@@ -247,6 +247,39 @@ SparseSystem<dim>::jump_functional(const unsigned int            point,
 
 template <int dim>
 void
+SparseSystem<dim>::dissipation_functional(VectorType &a, std::vector<double> &b) const
+{
+  const CohesiveInterface<dim>       &interface = dg.interface();
+  std::vector<dealii::Tensor<1, dim>> gradients;
+  interface.dissipation_gradients(gradients);
+  VectorType writable;
+  writable.reinit(dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
+  b.assign(lifts_ghosted.size(), 0.);
+  const unsigned int n_q = interface.points_per_face();
+  for (unsigned int point = 0; point < gradients.size(); ++point)
+    {
+      const unsigned int face = point / n_q, q = point % n_q;
+      const auto        &dofs = interface.dofs_of_face(face);
+      for (unsigned int j = 0; j < dofs.size(); ++j)
+        {
+          const double weight = interface.jump_basis(face, q, j) * gradients[point];
+          writable(dofs[j]) += weight;
+          for (unsigned int k = 0; k < b.size(); ++k)
+            b[k] += weight * lifts_ghosted[k](dofs[j]);
+        }
+    }
+  writable.compress(dealii::VectorOperation::add);
+  dg.initialize_vector(a);
+  a = writable;
+  for (const ConstrainedDof &dof : dg.constrained_dofs())
+    a[dof.index] = 0.;
+  a.compress(dealii::VectorOperation::insert);
+  for (double &value : b)
+    value = dealii::Utilities::MPI::sum(value, dg.communicator());
+}
+
+template <int dim>
+void
 SparseSystem<dim>::measure_functional(const unsigned int   measure,
                                       VectorType          &a,
                                       std::vector<double> &b) const

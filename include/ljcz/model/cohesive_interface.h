@@ -126,7 +126,7 @@ public:
   void
   serialize(Archive &archive)
   {
-    const std::size_t n = committed.size();
+    const std::size_t                              n = committed.size();
     archive &committed &previous &committed_jumps &reference_jumps;
     AssertThrow(committed.size() == n && previous.size() == n,
                 dealii::ExcMessage("a checkpoint has the states of a different interface"));
@@ -160,6 +160,20 @@ public:
   /// its response has a kink at the committed maximum)?
   void
   dissipating_points(std::vector<bool> &flags) const;
+
+  /// The energy the last evaluated state dissipates (cohesive and friction) beyond the
+  /// committed one, per unit thickness in 2D, over all ranks.
+  double
+  dissipation_since_commit(MPI_Comm communicator) const;
+
+  /// Per local point, its weight times the derivative of its dissipation since the commit
+  /// with respect to its local jump, at the last evaluated state: the linearisation of
+  /// dissipation_since_commit(). By forward differences of the point's law (any law
+  /// gives its dissipation, not its derivative), each component perturbed away from zero
+  /// by 1e-6 of the peak opening or slip, so that a point at its history takes the
+  /// loading side of its kink.
+  void
+  dissipation_gradients(std::vector<dealii::Tensor<1, dim>> &gradients) const;
 
   /// The integral of traction . jump at the last evaluation, over all ranks: the work
   /// the cohesive forces do on the current displacement, u . f_cohesive.

@@ -48,6 +48,9 @@ public:
                   VectorType                   &a,
                   std::vector<double>          &b) const override;
 
+  void
+  dissipation_functional(VectorType &a, std::vector<double> &b) const override;
+
   /// The measures are extra Schur variables: their functionals come from the Schur rows.
   void
   measure_functional(unsigned int measure, VectorType &a, std::vector<double> &b) const override;

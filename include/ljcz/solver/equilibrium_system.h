@@ -77,6 +77,12 @@ public:
                   VectorType                   &a,
                   std::vector<double>          &b) const = 0;
 
+  /// The linearisation a . dx + b . dloads of the energy the interface dissipates
+  /// beyond the committed state, at the last evaluation
+  /// (CohesiveInterface::dissipation_gradients).
+  virtual void
+  dissipation_functional(VectorType &a, std::vector<double> &b) const = 0;
+
   /// Measure `measure` of the model (a two-point opening) as a . x + b . loads.
   virtual void
   measure_functional(unsigned int measure, VectorType &a, std::vector<double> &b) const = 0;

@@ -158,6 +158,42 @@ private:
   std::vector<double> start_P, start_Q;
   double              increment;
 };
+
+/**
+ * The energy the interface dissipates over the step, as its laws count it (cohesive and
+ * friction), equals the increment. Where the faces are nonlinear before their peak, the
+ * release of EnergyReleaseConstraint counts recoverable energy too, and an elastic
+ * unloading of the whole body meets it: this one only a step that breaks or slides
+ * faces does.
+ */
+template <int dim, class VectorType>
+class DissipationConstraint : public PathConstraint<dim, VectorType>
+{
+public:
+  using System = EquilibriumSystem<dim, VectorType>;
+
+  /// `increment` per the thickness.
+  DissipationConstraint(unsigned int                  load,
+                        const CohesiveInterface<dim> &interface,
+                        MPI_Comm                      communicator,
+                        double                        increment);
+
+  double
+  value(const System &system, const VectorType &x, const std::vector<double> &loads) const override;
+  double
+  tolerance(const System              &system,
+            const VectorType          &x,
+            const std::vector<double> &loads) const override;
+  void
+  linearize(const System &system, VectorType &a, std::vector<double> &b) const override;
+  double
+  scale() const override;
+
+private:
+  const CohesiveInterface<dim> &interface;
+  MPI_Comm                      communicator;
+  double                        increment;
+};
 } // namespace ljcz
 
 #endif

@@ -67,21 +67,31 @@ struct PathFollowingParameters
   static std::string
   name(Control control);
 
-  Control      control                       = Control::automatic;
-  double       initial_increment             = 1e-6;
-  double       minimum_increment             = 1e-12;
-  double       maximum_increment             = 1e-4;
-  unsigned int maximum_steps                 = 2000;
-  unsigned int maximum_cutbacks              = 12;
-  unsigned int target_iterations             = 4;
-  double       peak_resolution               = 0.01;
-  double       peak_overshoot                = 0.05;
-  double       initial_dissipation_increment = 0.005;
-  double       maximum_dissipation_increment = 0.03;
-  double       stop_force_fraction           = 0.;
-  double       energy_tolerance              = 0.05;
-  double       balance_tolerance             = 0.005;
-  double       loading_velocity              = 1e-8;
+  /// What an energy step prescribes (entry "Energy measure").
+  enum class EnergyMeasure
+  {
+    /// (Q0 dP - P0 dQ) / 2 from the load factors and their conjugates.
+    release,
+    /// The dissipation of the interface's points, as their laws count it.
+    dissipation
+  };
+
+  Control       control                       = Control::automatic;
+  double        initial_increment             = 1e-6;
+  double        minimum_increment             = 1e-12;
+  double        maximum_increment             = 1e-4;
+  unsigned int  maximum_steps                 = 2000;
+  unsigned int  maximum_cutbacks              = 12;
+  unsigned int  target_iterations             = 4;
+  double        peak_resolution               = 0.01;
+  double        peak_overshoot                = 0.05;
+  EnergyMeasure energy_measure                = EnergyMeasure::release;
+  double        initial_dissipation_increment = 0.005;
+  double        maximum_dissipation_increment = 0.03;
+  double        stop_force_fraction           = 0.;
+  double        energy_tolerance              = 0.05;
+  double        balance_tolerance             = 0.005;
+  double        loading_velocity              = 1e-8;
 
   /// Subsection "Two-point measure": recorded in history.csv when First point is set,
   /// prescribed under control 'two-point'. Coordinates as given (dim checked by the scene).

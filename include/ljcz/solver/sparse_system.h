@@ -58,6 +58,9 @@ public:
                   std::vector<double>          &b) const override;
 
   void
+  dissipation_functional(VectorType &a, std::vector<double> &b) const override;
+
+  void
   measure_functional(unsigned int measure, VectorType &a, std::vector<double> &b) const override;
 
   const VectorType &
