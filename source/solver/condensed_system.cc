@@ -202,14 +202,24 @@ CondensedSystem<dim>::jump_functional(const unsigned int            point,
 {
   a.reinit(unknowns.size());
   b.assign(n_loads, 0.);
+  add_jump(point, direction, a, b);
+}
+
+template <int dim>
+void
+CondensedSystem<dim>::add_jump(const unsigned int            point,
+                               const dealii::Tensor<1, dim> &weight,
+                               VectorType                   &a,
+                               std::vector<double>          &b) const
+{
   for (unsigned int j = 0; j < unknowns.dofs_per_face(); ++j)
     {
       const DofSource &source = unknowns.source(point, j);
-      const double     weight = unknowns.basis(point, j) * direction;
+      const double     value  = unknowns.basis(point, j) * weight;
       if (source.slot >= 0)
-        a[source.slot] += weight;
+        a[source.slot] += value;
       else
-        b[source.load] += weight * source.value;
+        b[source.load] += value * source.value;
     }
 }
 
@@ -231,15 +241,7 @@ CondensedSystem<dim>::dissipation_functional(VectorType &a, std::vector<double> 
       dealii::Tensor<1, dim> gradient;
       for (unsigned int d = 0; d < dim; ++d)
         gradient[d] = gradients[point * dim + d];
-      for (unsigned int j = 0; j < unknowns.dofs_per_face(); ++j)
-        {
-          const DofSource &source = unknowns.source(point, j);
-          const double     weight = unknowns.basis(point, j) * gradient;
-          if (source.slot >= 0)
-            a[source.slot] += weight;
-          else
-            b[source.load] += weight * source.value;
-        }
+      add_jump(point, gradient, a, b);
     }
 }
 

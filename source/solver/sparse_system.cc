@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace ljcz
 {
@@ -216,19 +217,48 @@ SparseSystem<dim>::jump_functional(const unsigned int            point,
                                    VectorType                   &a,
                                    std::vector<double>          &b) const
 {
+  const CohesiveInterface<dim>       &interface = dg.interface();
+  const unsigned int                  first     = interface.first_global_point();
+  std::vector<unsigned int>           points;
+  std::vector<dealii::Tensor<1, dim>> weights;
+  if (point >= first && point < first + interface.n_points())
+    {
+      points.push_back(point - first);
+      weights.push_back(direction);
+    }
+  point_jumps_functional(points, weights, a, b);
+}
+
+template <int dim>
+void
+SparseSystem<dim>::dissipation_functional(VectorType &a, std::vector<double> &b) const
+{
+  std::vector<dealii::Tensor<1, dim>> gradients;
+  dg.interface().dissipation_gradients(gradients);
+  std::vector<unsigned int> points(gradients.size());
+  std::iota(points.begin(), points.end(), 0u);
+  point_jumps_functional(points, gradients, a, b);
+}
+
+template <int dim>
+void
+SparseSystem<dim>::point_jumps_functional(const std::vector<unsigned int>           &points,
+                                          const std::vector<dealii::Tensor<1, dim>> &weights,
+                                          VectorType                                &a,
+                                          std::vector<double>                       &b) const
+{
   const CohesiveInterface<dim> &interface = dg.interface();
   VectorType                    writable;
   writable.reinit(dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
   b.assign(lifts_ghosted.size(), 0.);
-  const unsigned int first = interface.first_global_point();
-  if (point >= first && point < first + interface.n_points())
+  const unsigned int n_q = interface.points_per_face();
+  for (unsigned int i = 0; i < points.size(); ++i)
     {
-      const unsigned int face = (point - first) / interface.points_per_face();
-      const unsigned int q    = (point - first) % interface.points_per_face();
+      const unsigned int face = points[i] / n_q, q = points[i] % n_q;
       const auto        &dofs = interface.dofs_of_face(face);
       for (unsigned int j = 0; j < dofs.size(); ++j)
         {
-          const double weight = interface.jump_basis(face, q, j) * direction;
+          const double weight = interface.jump_basis(face, q, j) * weights[i];
           writable(dofs[j]) += weight;
           for (unsigned int k = 0; k < b.size(); ++k)
             b[k] += weight * lifts_ghosted[k](dofs[j]);
@@ -238,39 +268,6 @@ SparseSystem<dim>::jump_functional(const unsigned int            point,
   dg.initialize_vector(a);
   a = writable;
   // Prescribed dofs move with the loads (counted in b), not with x.
-  for (const ConstrainedDof &dof : dg.constrained_dofs())
-    a[dof.index] = 0.;
-  a.compress(dealii::VectorOperation::insert);
-  for (double &value : b)
-    value = dealii::Utilities::MPI::sum(value, dg.communicator());
-}
-
-template <int dim>
-void
-SparseSystem<dim>::dissipation_functional(VectorType &a, std::vector<double> &b) const
-{
-  const CohesiveInterface<dim>       &interface = dg.interface();
-  std::vector<dealii::Tensor<1, dim>> gradients;
-  interface.dissipation_gradients(gradients);
-  VectorType writable;
-  writable.reinit(dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
-  b.assign(lifts_ghosted.size(), 0.);
-  const unsigned int n_q = interface.points_per_face();
-  for (unsigned int point = 0; point < gradients.size(); ++point)
-    {
-      const unsigned int face = point / n_q, q = point % n_q;
-      const auto        &dofs = interface.dofs_of_face(face);
-      for (unsigned int j = 0; j < dofs.size(); ++j)
-        {
-          const double weight = interface.jump_basis(face, q, j) * gradients[point];
-          writable(dofs[j]) += weight;
-          for (unsigned int k = 0; k < b.size(); ++k)
-            b[k] += weight * lifts_ghosted[k](dofs[j]);
-        }
-    }
-  writable.compress(dealii::VectorOperation::add);
-  dg.initialize_vector(a);
-  a = writable;
   for (const ConstrainedDof &dof : dg.constrained_dofs())
     a[dof.index] = 0.;
   a.compress(dealii::VectorOperation::insert);

@@ -126,7 +126,7 @@ public:
   void
   serialize(Archive &archive)
   {
-    const std::size_t                              n = committed.size();
+    const std::size_t n = committed.size();
     archive &committed &previous &committed_jumps &reference_jumps;
     AssertThrow(committed.size() == n && previous.size() == n,
                 dealii::ExcMessage("a checkpoint has the states of a different interface"));

@@ -63,6 +63,13 @@ public:
   model() override;
 
 private:
+  /// Add weight . jump(point) (a global point) to a . x + b . loads.
+  void
+  add_jump(unsigned int                  point,
+           const dealii::Tensor<1, dim> &weight,
+           VectorType                   &a,
+           std::vector<double>          &b) const;
+
   using Base = EquilibriumSystem<dim, VectorType>;
   using Base::conjugates;
   using Base::energy;

@@ -99,6 +99,14 @@ private:
 
   DGModel<dim> &dg;
 
+  /// sum_i weights[i] . jump(points[i]) over this rank's points `points` (local
+  /// numbers), as a . x + b . loads summed over all ranks.
+  void
+  point_jumps_functional(const std::vector<unsigned int>           &points,
+                         const std::vector<dealii::Tensor<1, dim>> &weights,
+                         VectorType                                &a,
+                         std::vector<double>                       &b) const;
+
   /// internal_force = K_bulk u_ghosted, each row summed in extended precision.
   void
   bulk_force();
