@@ -48,7 +48,7 @@ import ljcz_testing as t
 # before its peak, where 2 ranks and 1 part ways (the 2-rank run stopped 2 steps short of the
 # serial peak row), and it costs 95 s in the suite against 12 s; its peak is 41.58 MPa at
 # 4.144 per mille (41.76 at 4.167 with OpenBLAS's two threads: the peak is sampled after
-# failed attempts). At 12 MPa every step up to the peak converges at its first attempt.
+# failed attempts). At 12 MPa the first failed attempts come at the peak step.
 SHEAR_STRENGTH = 12e6
 # Peak axial stress of the 20 mm mesh at SHEAR_STRENGTH, Pa (35.610 MPa at 3.739 per mille;
 # benchmarks/ucs_mesh_study.py prints it). 35.589 MPa before displacement steps started from
