@@ -173,7 +173,9 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
       "cohesive faces dissipate as their laws count it (cohesive and friction). Where most "
       "faces are still on the nonlinear rise of their law (every face cohesive, as in "
       "prm/ucs.prm), the release counts recoverable energy too, and an elastic unloading of "
-      "the whole body meets it: there 'dissipation' follows the fracture.");
+      "the whole body meets it: there 'dissipation' follows the fracture. Where contacts "
+      "with friction may slide while the body unloads (the SCB's pin and supports), an "
+      "unloading meets 'dissipation' too: keep 'release' there (doc/meshes.md).");
   prm.declare_entry("Initial dissipation increment",
                     "0.005",
                     Patterns::Double(0.),
