@@ -297,24 +297,33 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
   trial[largest_slip] = std::max(kappa_s, s);
   if (coupled)
     {
-      const auto   old_factor = shear_strength_factor(kappa_n);
-      const double g_old      = old_factor.first;
-      // g moves only while the opening pushes kappa_n (never in contact).
-      const auto [g, dg] = trial[largest_opening] > kappa_n
-                               ? shear_strength_factor(trial[largest_opening])
-                               : old_factor;
-      trial[shear_dissipated] =
-          old[shear_dissipated] + (g_old - g) * sliding.energy +
-          g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
-      // While the opening pushes kappa_n, T_s = g(dn) secant slip also varies with dn (at
-      // dn = kappa_n the slope of the loading side, as for the normal curve).
-      if (dn >= 0. && dn >= kappa_n)
-        for (unsigned int i = 1; i < dim; ++i)
-          response.tangent[i][0] = dg * secant * slip[i];
-      secant *= g;
-      sliding.traction *= g;
-      sliding.stiffness *= g;
-      sliding.energy *= g;
+      const auto scale = [&](const double g_old, const double g) {
+        trial[shear_dissipated] =
+            old[shear_dissipated] + (g_old - g) * sliding.energy +
+            g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
+        secant *= g;
+        sliding.traction *= g;
+        sliding.stiffness *= g;
+        sliding.energy *= g;
+      };
+      // A closed point that has never opened keeps g = 1: the same sums with the factors as
+      // constants, which the compiler folds (x * 1 is x), without evaluating them.
+      if (dn < 0. && kappa_n <= 0.)
+        scale(1., 1.);
+      else
+        {
+          const auto old_factor = shear_strength_factor(kappa_n);
+          // g moves only while the opening pushes kappa_n (never in contact).
+          const auto [g, dg] = trial[largest_opening] > kappa_n
+                                   ? shear_strength_factor(trial[largest_opening])
+                                   : old_factor;
+          // While the opening pushes kappa_n, T_s = g(dn) secant slip also varies with dn (at
+          // dn = kappa_n the slope of the loading side, as for the normal curve).
+          if (dn >= 0. && dn >= kappa_n)
+            for (unsigned int i = 1; i < dim; ++i)
+              response.tangent[i][0] = dg * secant * slip[i];
+          scale(old_factor.first, g);
+        }
     }
   response.stored_energy += sliding.energy;
   // T_s = secant * slip; along the slip direction the stiffness is the branch's own.
@@ -328,11 +337,16 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       for (unsigned int j = 1; j < dim; ++j)
         response.tangent[i][j] += (sliding.stiffness - secant) * slip[i] * slip[j] / (s * s);
 
-  const double progress_n = (trial[largest_opening] - envelope.peak_opening) /
-                            (envelope.cutoff_opening - envelope.peak_opening);
-  const double progress_s =
-      (trial[largest_slip] - envelope.peak_slip) / (envelope.cutoff_slip - envelope.peak_slip);
-  response.damage = std::clamp(std::max(progress_n, progress_s), 0., 1.);
+  // Zero before the peak without the division (the divider bounds the throughput of the
+  // simpler laws); past it the same quotient, so the damage is bit for bit as computed in full.
+  const auto progress = [](const double kappa, const double peak, const double cutoff) {
+    return kappa <= peak ? 0. : (kappa - peak) / (cutoff - peak);
+  };
+  response.damage = std::clamp(
+      std::max(progress(trial[largest_opening], envelope.peak_opening, envelope.cutoff_opening),
+               progress(trial[largest_slip], envelope.peak_slip, envelope.cutoff_slip)),
+      0.,
+      1.);
 
   if (coupled)
     return {normal_dissipation(trial[largest_opening]) + trial[shear_dissipated], false};
