@@ -4,8 +4,9 @@
  * registered by this file, as a user's own file would register one, and is covered like
  * the shipped laws.
  *
- * Each law is created through the prm route with its default parameters, and with a
- * friction angle of 30 degrees, in 2D and 3D (slips in oblique directions):
+ * Each law is created through the prm route with its default parameters, with a friction
+ * angle of 30 degrees, and with that angle and the friction pressure of the last step, in 2D
+ * and 3D (slips in oblique directions):
  *  1. registry round trip: declare -> print -> parse -> create gives the same constants,
  *     nominal inputs and figures; the friction angle set in the law's subsection arrives,
  *     one set in another law's subsection does not; an unregistered name is rejected;
@@ -18,7 +19,9 @@
  *  5. energy: closed loops before the peaks (opening, slip, and opening then slip) return
  *     what they stored and dissipate nothing; loaded past the peak, unloaded and broken in
  *     pure Mode I (pure Mode II) a point dissipates the law's G_I (G_II), by its own account
- *     and by the path work minus what is stored at the end; the dissipation never decreases.
+ *     and by the path work minus what is stored at the end; the dissipation never decreases;
+ *  6. friction slides at tan(phi) times the pressure of the evaluated state, or of the
+ *     committed one under `Friction pressure = last step`.
  */
 
 #include <ljcz/laws/contact_layer.h>
@@ -75,9 +78,15 @@ struct Variant
 {
   std::string name, entries;
   double      friction_angle;
+  bool        pressure_of_last_step;
 };
-const std::vector<Variant> variants = {{"default", "", 0.},
-                                       {"friction 30", "    set Friction angle = 30\n", 30.}};
+const std::vector<Variant> variants = {
+    {"default", "", 0., false},
+    {"friction 30", "    set Friction angle = 30\n", 30., false},
+    {"friction 30, last step's pressure",
+     "    set Friction angle = 30\n    set Friction pressure = last step\n",
+     30.,
+     true}};
 
 /// Portable uniform numbers from a fixed-seed mt19937_64.
 struct Random
@@ -588,10 +597,49 @@ check_energy(const std::string &name, const CohesiveLaw<dim> &law)
     }
 }
 
+/// Coulomb's bound: tan(phi) times the normal pressure of the state evaluated, or with
+/// `Friction pressure = last step` of the committed one. A broken point (friction alone in
+/// shear) is closed and committed, then pressed twice as far and slid far past any stick
+/// range (1e3 times the slip that the bound of the deeper state takes at stiffness k0;
+/// the default stick stiffness is k0): it slides at the bound, to round-off. The pressures
+/// are those of the law's own normal response, which friction does not change.
+template <int dim>
+void
+check_friction_pressure(const std::string      &name,
+                        const CohesiveLaw<dim> &law,
+                        const bool              pressure_of_last_step)
+{
+  const LawFigures &F = law.figures();
+  if (!(F.friction_coefficient > 0.))
+    return;
+  const Tensor<1, dim>  t      = test::make_jump<dim>(0., 1.);
+  const Tensor<1, dim>  closed = jump_of<dim>(-F.peak_opening, 0.1 * F.peak_slip * t);
+  const PointState<dim> broken =
+      committed_after<dim>(law, {jump_of<dim>(2. * F.cutoff_opening, Tensor<1, dim>())});
+  const PointState<dim> committed   = committed_after<dim>(law, {closed}, broken);
+  const double          p_committed = -evaluate<dim>(law, closed, broken).traction[0];
+  const Tensor<1, dim>  deeper      = jump_of<dim>(-2. * F.peak_opening, 0.1 * F.peak_slip * t);
+  const double          p_now       = -evaluate<dim>(law, deeper, committed).traction[0];
+  CHECK_MSG(p_committed > 0. && p_now > 1.5 * p_committed, name + ": the pressures differ");
+  const Tensor<1, dim> slid =
+      deeper + 1e3 * F.friction_coefficient * p_now / F.initial_normal_stiffness * t;
+  Tensor<1, dim> shear  = evaluate<dim>(law, slid, committed).traction;
+  shear[0]              = 0.;
+  const double expected = F.friction_coefficient * (pressure_of_last_step ? p_committed : p_now);
+  CHECK_REL(shear.norm(), expected, 1e-12);
+  std::printf("%s: sliding at %.6e Pa, bound %.6e Pa (pressure of the %s)\n",
+              name.c_str(),
+              shear.norm(),
+              expected,
+              pressure_of_last_step ? "committed state" : "state evaluated");
+}
+
 /// advances(): beyond the history, breakage and sliding are advances; elastic unloading is not.
 template <int dim>
 void
-check_advances(const std::string &name, const CohesiveLaw<dim> &law)
+check_advances(const std::string      &name,
+               const CohesiveLaw<dim> &law,
+               const bool              pressure_of_last_step)
 {
   const LawFigures     &F = law.figures();
   const Tensor<1, dim>  n = test::make_jump<dim>(1., 0.);
@@ -618,8 +666,16 @@ check_advances(const std::string &name, const CohesiveLaw<dim> &law)
   CHECK_MSG(!advances(F.cutoff_opening * n + F.peak_slip * t, broken),
             name + ": broken and open does not");
   if (F.friction_coefficient > 0.)
-    CHECK_MSG(advances(-F.peak_opening * n + F.peak_slip * t, broken),
-              name + ": broken and sliding in friction advances");
+    {
+      const PointState<dim> closed = committed_after<dim>(law, {-F.peak_opening * n}, broken);
+      CHECK_MSG(advances(-F.peak_opening * n + F.peak_slip * t, closed),
+                name + ": broken, closed and sliding in friction advances");
+      // Closing and sliding in one step: the committed (open) state has no pressure, so
+      // with the last step's pressure there is no friction yet.
+      CHECK_MSG(advances(-F.peak_opening * n + F.peak_slip * t, broken) != pressure_of_last_step,
+                name + ": broken, closing and sliding in one step advances with the current "
+                       "pressure only");
+    }
 }
 
 template <int dim>
@@ -638,7 +694,8 @@ run_dimension(const std::vector<std::string> &names)
         check_tangent<dim>(label, *law, random, errors);
         evaluations += check_finite<dim>(label, *law);
         check_energy<dim>(label, *law);
-        check_advances<dim>(label, *law);
+        check_advances<dim>(label, *law, variant.pressure_of_last_step);
+        check_friction_pressure<dim>(label, *law, variant.pressure_of_last_step);
       }
   std::printf("%-52s %8s %9s %12s %12s\n",
               "tangent",

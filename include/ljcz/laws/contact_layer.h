@@ -97,7 +97,8 @@ struct HasOwnContact<Law, std::void_t<decltype(std::declval<const Law &>().conta
  * A bond law under the services that do not depend on it (doc/lj-cohesive-law.md sections
  * 5, 7-9): breakage bookkeeping (a broken point stays broken, with its cohesive dissipation
  * frozen and damage 1), contact in compression, and Coulomb friction with a regularised
- * stick, in parallel with cohesion in contact and alone on broken points.
+ * stick, in parallel with cohesion in contact and alone on broken points. Coulomb's bound
+ * takes the current normal pressure or that of the committed state (`Friction pressure`).
  */
 template <class Law> class ContactLayer final : public CohesiveLaw<Law::dimension>
 {
@@ -179,19 +180,21 @@ private:
   }
 
   Law    bond;
-  double friction          = 0.;
-  double stick_stiffness   = 0.;
-  double contact_stiffness = 0.;
+  double friction              = 0.;
+  double stick_stiffness       = 0.;
+  double contact_stiffness     = 0.;
+  bool   pressure_of_last_step = false;
 };
 
 template <class Law>
 void
 ContactLayer<Law>::set_up(const ContactParameters &contact)
 {
-  const double k0   = bond.figures().initial_normal_stiffness;
-  friction          = std::tan(contact.friction_angle * M_PI / 180.);
-  stick_stiffness   = contact.stick_factor * k0;
-  contact_stiffness = contact.compression_factor * k0;
+  const double k0       = bond.figures().initial_normal_stiffness;
+  friction              = std::tan(contact.friction_angle * M_PI / 180.);
+  stick_stiffness       = contact.stick_factor * k0;
+  contact_stiffness     = contact.compression_factor * k0;
+  pressure_of_last_step = contact.pressure_of_last_step;
 
   this->inputs                           = bond.nominal_inputs();
   this->inputs.friction_angle            = contact.friction_angle;
@@ -242,9 +245,11 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
 
   if (friction > 0.)
     {
-      Tensor<1, dim> slip         = jump;
-      slip[0]                     = 0.;
-      const double   bound        = friction * std::max(-response.traction[0], 0.);
+      Tensor<1, dim> slip    = jump;
+      slip[0]                = 0.;
+      const double pressure  = std::max(-response.traction[0], 0.);
+      const double bound     = friction * (pressure_of_last_step ? old.contact_pressure : pressure);
+      trial.contact_pressure = pressure;
       Tensor<1, dim> trial_stress = stick_stiffness * (slip - old.friction_slip);
       trial_stress[0]             = 0.;
       const double norm           = trial_stress.norm();
@@ -259,8 +264,10 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
         {
           const Tensor<1, dim> direction = trial_stress / norm;
           const double         ratio     = bound * stick_stiffness / norm;
-          // d bound / d jump = -friction d T_n / d jump, before friction adds to the tangent.
-          const Tensor<1, dim> normal_row = response.tangent[0];
+          // d bound / d jump = -friction d T_n / d jump, before friction adds to the tangent
+          // (0 with the last step's pressure).
+          const Tensor<1, dim> normal_row =
+              pressure_of_last_step ? Tensor<1, dim>() : response.tangent[0];
           response.traction += bound * direction;
           for (unsigned int i = 1; i < dim; ++i)
             for (unsigned int j = 0; j < dim; ++j)

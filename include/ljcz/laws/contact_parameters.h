@@ -13,6 +13,8 @@ struct ContactParameters
   double friction_angle     = 0.;
   double compression_factor = 30.;
   double stick_factor       = 1.;
+  /// Coulomb's bound from the normal pressure of the last converged step, not the current one.
+  bool pressure_of_last_step = false;
 
   static void
   declare_parameters(dealii::ParameterHandler &prm, const std::string &default_compression_factor);
