@@ -3,7 +3,7 @@
 
     /usr/bin/python3 benchmarks/ucs_mesh_study.py [--sizes 0.02 0.012 ...] [--ranks 1]
         [--strain 6e-3] [--stop 0.5] [--max-steps N] [--strategy "sparse direct"]
-        [--calibrate]
+        [--calibrate] [--append]
 
 For each element size (meshes/ucs_cylinder.geo meshed by gmsh): cells, dofs, cohesive
 faces, peak axial stress and its error against the experiment (40.03 MPa) and the paper's
@@ -18,7 +18,9 @@ stress has fallen to --stop of the peak.
 by the secant method on the peak stress, to the experiment's 40.03 MPa within 0.5 %.
 
 Writes results/ucs_mesh_study.csv, results/ucs_curves.csv (stress-strain per mesh) and
-results/ucs_stress_strain.png (when matplotlib is available).
+results/ucs_stress_strain.png (when matplotlib is available). --append keeps the rows and
+curves of the other element sizes already there (the finer meshes run one at a time) and
+plots them all.
 """
 
 import argparse
@@ -106,6 +108,41 @@ def calibrate(args, directory):
         print("Shear strength %.4g MPa -> peak %.3f MPa" % (strength / 1e6, peak / 1e6))
 
 
+def plot(curves):
+    """results/ucs_stress_strain.png from the rows of ucs_curves.csv."""
+    plt = b.pyplot()
+    if plt is None:
+        return
+    figure, axes = plt.subplots(figsize=(6, 4))
+    for size in sorted({float(c[0]) for c in curves}, reverse=True):
+        curve = [c for c in curves if float(c[0]) == size]
+        axes.plot([1e3 * float(c[1]) for c in curve], [float(c[2]) / 1e6 for c in curve],
+                  label="%g mm" % size)
+    axes.plot([1e3 * EXPERIMENT[1]], [EXPERIMENT[0] / 1e6], "k*", label="experiment peak")
+    axes.plot([1e3 * PAPER[1]], [PAPER[0] / 1e6], "ks", label="paper (CDEM) peak")
+    axes.set_xlabel("axial strain (per mille)")
+    axes.set_ylabel("axial stress (MPa)")
+    axes.legend()
+    b.save_plot(plt, figure, "ucs_stress_strain.png")
+
+
+def merged(name, header, rows):
+    """`rows` (first column the element size in mm) after the rows of results/`name` for the
+    other sizes, under the union of both headers (a column one side lacks left empty)."""
+    path = os.path.join(b.RESULTS, name)
+    if not os.path.exists(path):
+        return header, rows
+    with open(path) as handle:
+        reader = csv.reader(handle)
+        old_header = next(reader)
+        old_rows = list(reader)
+    sizes = {float(row[0]) for row in rows}
+    union = old_header + [key for key in header if key not in old_header]
+    pick = lambda keys, row: [row[keys.index(key)] if key in keys else "" for key in union]
+    return union, ([pick(old_header, row) for row in old_rows if float(row[0]) not in sizes]
+                   + [pick(header, row) for row in rows])
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--sizes", type=float, nargs="+", default=[0.02, 0.012, 0.01, 0.008])
@@ -115,6 +152,7 @@ def main():
     parser.add_argument("--max-steps", type=int, default=2000)
     parser.add_argument("--strategy", default="")
     parser.add_argument("--calibrate", action="store_true")
+    parser.add_argument("--append", action="store_true")
     args = parser.parse_args()
     directory = tempfile.mkdtemp(prefix="ljcz-ucs-")
     if args.calibrate:
@@ -137,22 +175,14 @@ def main():
              "%.2f" % r["factorisation_seconds"], "%.2f" % r["face_seconds"]]
             + ["%.2f" % r["timings"].get(s, 0.) for s in sections] for r in results]
     print(b.table(header, rows))
-    b.write_csv("ucs_mesh_study.csv", header, rows)
     curves = [[r["size"] * 1e3, "%.6g" % e, "%.6g" % s] for r in results
               for e, s in zip(*r["curve"])]
+    if args.append:
+        header, rows = merged("ucs_mesh_study.csv", header, rows)
+        _, curves = merged("ucs_curves.csv", ["element_size_mm", "strain", "stress_Pa"], curves)
+    b.write_csv("ucs_mesh_study.csv", header, rows)
     b.write_csv("ucs_curves.csv", ["element_size_mm", "strain", "stress_Pa"], curves)
-    plt = b.pyplot()
-    if plt is not None:
-        figure, axes = plt.subplots(figsize=(6, 4))
-        for r in results:
-            axes.plot([1e3 * e for e in r["curve"][0]], [s / 1e6 for s in r["curve"][1]],
-                      label="%g mm" % (r["size"] * 1e3))
-        axes.plot([1e3 * EXPERIMENT[1]], [EXPERIMENT[0] / 1e6], "k*", label="experiment peak")
-        axes.plot([1e3 * PAPER[1]], [PAPER[0] / 1e6], "ks", label="paper (CDEM) peak")
-        axes.set_xlabel("axial strain (per mille)")
-        axes.set_ylabel("axial stress (MPa)")
-        axes.legend()
-        b.save_plot(plt, figure, "ucs_stress_strain.png")
+    plot(curves)
 
 
 if __name__ == "__main__":
