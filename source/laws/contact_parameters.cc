@@ -35,7 +35,8 @@ ContactParameters::declare_parameters(dealii::ParameterHandler &prm,
       "lags one step behind the pressure (a point that closes has no friction in that step). "
       "Past the peak of the UCS cylinder, with 'current' one point softening in contact "
       "switched between stick and slip at every Newton iteration; 'last step' went further "
-      "down the softening (doc/ucs.md). Only used with a friction angle > 0.");
+      "down the softening at one shear strength and less far at another (doc/ucs.md). Only "
+      "used with a friction angle > 0.");
 }
 
 void
