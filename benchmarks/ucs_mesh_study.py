@@ -127,8 +127,9 @@ def plot(curves):
 
 
 def merged(name, header, rows):
-    """`rows` (first column the element size in mm) after the rows of results/`name` for the
-    other sizes, under the union of both headers (a column one side lacks left empty)."""
+    """`rows` (first column the element size in mm) and the rows of results/`name` for the
+    other sizes, coarsest first, under the union of both headers (a column one side lacks
+    left empty)."""
     path = os.path.join(b.RESULTS, name)
     if not os.path.exists(path):
         return header, rows
@@ -139,8 +140,9 @@ def merged(name, header, rows):
     sizes = {float(row[0]) for row in rows}
     union = old_header + [key for key in header if key not in old_header]
     pick = lambda keys, row: [row[keys.index(key)] if key in keys else "" for key in union]
-    return union, ([pick(old_header, row) for row in old_rows if float(row[0]) not in sizes]
-                   + [pick(header, row) for row in rows])
+    kept = ([pick(old_header, row) for row in old_rows if float(row[0]) not in sizes]
+            + [pick(header, row) for row in rows])
+    return union, sorted(kept, key=lambda row: -float(row[0]))
 
 
 def main():
