@@ -54,8 +54,8 @@ template <int dim> struct PointState
   double dissipation_cohesive = 0.;
   /// Frictional energy dissipated per unit area so far (J/m^2).
   double dissipation_friction = 0.;
-  /// The normal pressure max(-T_n, 0) of this state (Pa), kept where friction acts: the
-  /// next step's friction bound under `Friction pressure = last step`.
+  /// The normal pressure max(-T_n, 0) of this state (Pa), kept where friction acts under
+  /// `Friction pressure = last step` (0 otherwise): the next step's friction bound.
   double contact_pressure = 0.;
   /// Plastic (frictional) slip; component 0 is always zero.
   Tensor<1, dim> friction_slip;

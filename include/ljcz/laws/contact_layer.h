@@ -170,6 +170,14 @@ private:
   void
   set_up(const ContactParameters &contact);
 
+  /// Coulomb friction with the regularised stick, added to the bond's and contact's response.
+  template <bool pressure_of_last_step>
+  void
+  add_friction(const Tensor<1, dim>  &jump,
+               const PointState<dim> &old,
+               PointState<dim>       &trial,
+               Response<dim>         &response) const;
+
   Branch
   contact(const double dn) const
   {
@@ -243,48 +251,64 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
       response.stored_energy += closed.energy;
     }
 
+  // One copy of the friction code per pressure rule, so that the default one carries no
+  // test of it (the law throughput benchmark: 2-4 % in the compression+friction cases).
   if (friction > 0.)
     {
-      Tensor<1, dim> slip    = jump;
-      slip[0]                = 0.;
-      const double pressure  = std::max(-response.traction[0], 0.);
-      const double bound     = friction * (pressure_of_last_step ? old.contact_pressure : pressure);
-      trial.contact_pressure = pressure;
-      Tensor<1, dim> trial_stress = stick_stiffness * (slip - old.friction_slip);
-      trial_stress[0]             = 0.;
-      const double norm           = trial_stress.norm();
-      if (bound > 0. && norm <= bound)
-        {
-          response.traction += trial_stress;
-          for (unsigned int i = 1; i < dim; ++i)
-            response.tangent[i][i] += stick_stiffness;
-          response.stored_energy += 0.5 * norm * norm / stick_stiffness;
-        }
-      else if (bound > 0.)
-        {
-          const Tensor<1, dim> direction = trial_stress / norm;
-          const double         ratio     = bound * stick_stiffness / norm;
-          // d bound / d jump = -friction d T_n / d jump, before friction adds to the tangent
-          // (0 with the last step's pressure).
-          const Tensor<1, dim> normal_row =
-              pressure_of_last_step ? Tensor<1, dim>() : response.tangent[0];
-          response.traction += bound * direction;
-          for (unsigned int i = 1; i < dim; ++i)
-            for (unsigned int j = 0; j < dim; ++j)
-              {
-                response.tangent[i][j] -= friction * normal_row[j] * direction[i];
-                if (j > 0)
-                  response.tangent[i][j] +=
-                      ratio * ((i == j ? 1. : 0.) - direction[i] * direction[j]);
-              }
-          trial.friction_slip = slip - (bound / stick_stiffness) * direction;
-          trial.dissipation_friction += bound * (norm - bound) / stick_stiffness;
-          response.stored_energy += 0.5 * bound * bound / stick_stiffness;
-        }
+      if (pressure_of_last_step)
+        add_friction<true>(jump, old, trial, response);
       else
-        trial.friction_slip = slip;
-      trial.friction_slip[0] = 0.;
+        add_friction<false>(jump, old, trial, response);
     }
+}
+
+template <class Law>
+template <bool pressure_of_last_step>
+void
+ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
+                                const PointState<dim> &old,
+                                PointState<dim>       &trial,
+                                Response<dim>         &response) const
+{
+  Tensor<1, dim> slip   = jump;
+  slip[0]               = 0.;
+  const double pressure = std::max(-response.traction[0], 0.);
+  const double bound    = friction * (pressure_of_last_step ? old.contact_pressure : pressure);
+  if constexpr (pressure_of_last_step)
+    trial.contact_pressure = pressure;
+  Tensor<1, dim> trial_stress = stick_stiffness * (slip - old.friction_slip);
+  trial_stress[0]             = 0.;
+  const double norm           = trial_stress.norm();
+  if (bound > 0. && norm <= bound)
+    {
+      response.traction += trial_stress;
+      for (unsigned int i = 1; i < dim; ++i)
+        response.tangent[i][i] += stick_stiffness;
+      response.stored_energy += 0.5 * norm * norm / stick_stiffness;
+    }
+  else if (bound > 0.)
+    {
+      const Tensor<1, dim> direction = trial_stress / norm;
+      const double         ratio     = bound * stick_stiffness / norm;
+      // d bound / d jump = -friction d T_n / d jump, before friction adds to the tangent
+      // (0 with the last step's pressure).
+      const Tensor<1, dim> normal_row = response.tangent[0];
+      response.traction += bound * direction;
+      for (unsigned int i = 1; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          {
+            if constexpr (!pressure_of_last_step)
+              response.tangent[i][j] -= friction * normal_row[j] * direction[i];
+            if (j > 0)
+              response.tangent[i][j] += ratio * ((i == j ? 1. : 0.) - direction[i] * direction[j]);
+          }
+      trial.friction_slip = slip - (bound / stick_stiffness) * direction;
+      trial.dissipation_friction += bound * (norm - bound) / stick_stiffness;
+      response.stored_energy += 0.5 * bound * bound / stick_stiffness;
+    }
+  else
+    trial.friction_slip = slip;
+  trial.friction_slip[0] = 0.;
 }
 
 namespace internal
