@@ -170,8 +170,9 @@ private:
   void
   set_up(const ContactParameters &contact);
 
-  /// Coulomb friction with the regularised stick, added to the bond's and contact's response.
-  template <bool pressure_of_last_step>
+  /// Coulomb friction with the regularised stick, added to the bond's and contact's response;
+  /// `lagged`: the bound from the committed state's pressure (Friction pressure = last step).
+  template <bool lagged>
   void
   add_friction(const Tensor<1, dim>  &jump,
                const PointState<dim> &old,
@@ -263,7 +264,7 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
 }
 
 template <class Law>
-template <bool pressure_of_last_step>
+template <bool lagged>
 void
 ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
                                 const PointState<dim> &old,
@@ -273,8 +274,8 @@ ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
   Tensor<1, dim> slip   = jump;
   slip[0]               = 0.;
   const double pressure = std::max(-response.traction[0], 0.);
-  const double bound    = friction * (pressure_of_last_step ? old.contact_pressure : pressure);
-  if constexpr (pressure_of_last_step)
+  const double bound    = friction * (lagged ? old.contact_pressure : pressure);
+  if constexpr (lagged)
     trial.contact_pressure = pressure;
   Tensor<1, dim> trial_stress = stick_stiffness * (slip - old.friction_slip);
   trial_stress[0]             = 0.;
@@ -297,7 +298,7 @@ ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
       for (unsigned int i = 1; i < dim; ++i)
         for (unsigned int j = 0; j < dim; ++j)
           {
-            if constexpr (!pressure_of_last_step)
+            if constexpr (!lagged)
               response.tangent[i][j] -= friction * normal_row[j] * direction[i];
             if (j > 0)
               response.tangent[i][j] += ratio * ((i == j ? 1. : 0.) - direction[i] * direction[j]);
