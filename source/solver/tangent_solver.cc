@@ -24,7 +24,7 @@ DirectTangentSolver::initialize(const dealii::TrilinosWrappers::SparseMatrix &ta
   factors_current = false;
 }
 
-void
+bool
 DirectTangentSolver::factorise()
 {
   dealii::Timer           clock;
@@ -44,19 +44,29 @@ DirectTangentSolver::factorise()
                                      solver_name + ")"));
       analysed = &epetra;
     }
-  AssertThrow(
-      amesos->NumericFactorization() == 0,
-      dealii::ExcMessage("the numeric factorisation of the tangent failed (" + solver_name + ")"));
-  factors_current = true;
   ++spent.factorisations;
+  // A tangent can be singular along the path (MUMPS: INFOG(1) = -10 at an iterate of the
+  // 20 mm cylinder 50 steps past its peak, its faces softening and sliding): a failed
+  // Newton iteration, which the step control cuts back, not the end of the run. Every
+  // rank takes the same branch, since the next Newton iteration is collective.
+  int local = amesos->NumericFactorization() == 0 ? 1 : 0;
+  int       every = 0;
+  epetra.Comm().MinAll(&local, &every, 1);
+  const bool factorised = every == 1;
   spent.factorisation_seconds += clock.wall_time();
+  if (!factorised)
+    failure_message = "the numeric factorisation of the tangent failed (" + solver_name +
+                      ": singular or too ill-conditioned; from the first step on, the "
+                      "specimen is free to move: check its Boundary condition entries)";
+  factors_current = factorised;
+  return factorised;
 }
 
 bool
 DirectTangentSolver::solve(const VectorType &rhs, VectorType &solution)
 {
-  if (!factors_current)
-    factorise();
+  if (!factors_current && !factorise())
+    return false;
   problem.SetLHS(&solution.trilinos_vector());
   problem.SetRHS(const_cast<Epetra_MultiVector *>(
       static_cast<const Epetra_MultiVector *>(&rhs.trilinos_vector())));

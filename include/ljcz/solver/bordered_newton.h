@@ -24,7 +24,8 @@ struct NewtonResult
   /// their history) and not, up to its last iterations: cycling between branches, not
   /// slow convergence on one.
   bool branches_cycled = false;
-  /// Why a linear solve failed (an iterative one that missed its tolerance), else empty.
+  /// Why a linear solve failed (an iterative one that missed its tolerance, a singular
+  /// factorisation), else empty.
   std::string linear_failure;
 };
 

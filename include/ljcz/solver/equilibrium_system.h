@@ -40,8 +40,8 @@ public:
   evaluate(const VectorType &x, const std::vector<double> &loads, bool with_tangent) = 0;
 
   /// Solve with the tangent set up at the last evaluation with tangent. False when an
-  /// iterative solve missed its tolerance (linear_failure() says why): the Newton
-  /// iteration then fails.
+  /// iterative solve missed its tolerance or the factorisation found the tangent singular
+  /// (linear_failure() says why): the Newton iteration then fails.
   virtual bool
   solve(const VectorType &rhs, VectorType &solution) = 0;
 

@@ -80,7 +80,8 @@ public:
   solve(const VectorType &rhs, VectorType &solution) override;
 
 private:
-  void
+  /// False, with failure() set, when the numeric factorisation fails.
+  bool
   factorise();
 
   std::string                                   solver_name;
