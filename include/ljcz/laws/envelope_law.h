@@ -105,10 +105,11 @@ private:
   Branch
   slip_branch(double s, double kappa, double &secant) const;
 
-  /// The point breaks at opening dn and slip s: its internal variables and dissipation.
-  /// Out of line (the contact layer's evaluate() is flattened): the rare branch would
-  /// otherwise be compiled into the hot path of every evaluation.
-  [[gnu::noinline]] BondOutcome
+  /// The point breaks at opening dn and slip s: its internal variables, and it returns the
+  /// dissipation (the caller reports the break). Out of line (the contact layer's evaluate()
+  /// is flattened): the rare branch would otherwise be compiled into the hot path of every
+  /// evaluation.
+  [[gnu::noinline]] double
   breakage(double dn, double s, const InternalVariables &old, InternalVariables &trial) const;
 
   /// The energy unloading can no longer recover after loading each curve to kappa.
@@ -116,6 +117,10 @@ private:
   normal_dissipation(double kappa) const;
   double
   shear_dissipation(double kappa) const;
+  /// What slipping from kappa_s to kappa >= kappa_s adds to it (unscaled): zero, without
+  /// evaluating the curve, while kappa is below the start of secant unloading.
+  double
+  shear_dissipation_increase(double kappa_s, double kappa) const;
 
   /// The Mohr-Coulomb option with a friction angle > 0 (otherwise g = 1, bit for bit the
   /// independent law).
@@ -231,7 +236,7 @@ EnvelopeLaw<dim, Envelope>::shear_dissipation(const double kappa) const
 }
 
 template <int dim, class Envelope>
-BondOutcome
+double
 EnvelopeLaw<dim, Envelope>::breakage(const double             dn,
                                      const double             s,
                                      const InternalVariables &old,
@@ -253,15 +258,23 @@ EnvelopeLaw<dim, Envelope>::breakage(const double             dn,
       trial[shear_dissipated] =
           old[shear_dissipated] + (g_old - g) * shear_stored +
           g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
-      return {normal_dissipation(trial[largest_opening]) + trial[shear_dissipated] +
-                  opening_branch(dn_break, kappa_n).energy + g * shear_stored,
-              true};
+      return normal_dissipation(trial[largest_opening]) + trial[shear_dissipated] +
+             opening_branch(dn_break, kappa_n).energy + g * shear_stored;
     }
   const double stored =
       opening_branch(dn_break, kappa_n).energy + slip_branch(s_break, kappa_s, unused).energy;
-  return {normal_dissipation(trial[largest_opening]) + shear_dissipation(trial[largest_slip]) +
-              stored,
-          true};
+  return normal_dissipation(trial[largest_opening]) + shear_dissipation(trial[largest_slip]) +
+         stored;
+}
+
+template <int dim, class Envelope>
+inline double
+EnvelopeLaw<dim, Envelope>::shear_dissipation_increase(const double kappa_s,
+                                                       const double kappa) const
+{
+  if (kappa <= envelope.secant_slip)
+    return 0.;
+  return shear_dissipation(kappa) - shear_dissipation(kappa_s);
 }
 
 template <int dim, class Envelope>
@@ -280,7 +293,7 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
   const double kappa_n = old[largest_opening], kappa_s = old[largest_slip];
 
   if (envelope.breaks(std::max(dn, 0.), s))
-    return breakage(dn, s, old, trial);
+    return {breakage(dn, s, old, trial), true};
 
   if (dn >= 0.)
     {
@@ -295,23 +308,29 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
   double secant       = 0.;
   Branch sliding      = slip_branch(s, kappa_s, secant);
   trial[largest_slip] = std::max(kappa_s, s);
+  // The shear curve's part of the cohesive dissipation.
+  double shear_part = 0.;
   if (coupled)
     {
-      const auto scale = [&](const double g_old, const double g) {
-        trial[shear_dissipated] =
-            old[shear_dissipated] + (g_old - g) * sliding.energy +
-            g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
-        secant *= g;
-        sliding.traction *= g;
-        sliding.stiffness *= g;
-        sliding.energy *= g;
-      };
-      // A closed point that has never opened keeps g = 1: the same sums with the factors as
-      // constants, which the compiler folds (x * 1 is x), without evaluating them.
+      // A closed point that has never opened keeps g = 1: no release by a drop of g, the
+      // curve unscaled, and (trial being old) nothing to add before secant unloading starts.
       if (dn < 0. && kappa_n <= 0.)
-        scale(1., 1.);
+        {
+          if (trial[largest_slip] > envelope.secant_slip)
+            trial[shear_dissipated] =
+                old[shear_dissipated] + shear_dissipation_increase(kappa_s, trial[largest_slip]);
+        }
       else
         {
+          const auto scale = [&](const double g_old, const double g) {
+            trial[shear_dissipated] =
+                old[shear_dissipated] + (g_old - g) * sliding.energy +
+                g * shear_dissipation_increase(kappa_s, trial[largest_slip]);
+            secant *= g;
+            sliding.traction *= g;
+            sliding.stiffness *= g;
+            sliding.energy *= g;
+          };
           const auto old_factor = shear_strength_factor(kappa_n);
           // g moves only while the opening pushes kappa_n (never in contact).
           const auto [g, dg] = trial[largest_opening] > kappa_n
@@ -324,7 +343,10 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
               response.tangent[i][0] = dg * secant * slip[i];
           scale(old_factor.first, g);
         }
+      shear_part = trial[shear_dissipated];
     }
+  else
+    shear_part = shear_dissipation(trial[largest_slip]);
   response.stored_energy += sliding.energy;
   // T_s = secant * slip; along the slip direction the stiffness is the branch's own.
   for (unsigned int i = 1; i < dim; ++i)
@@ -348,10 +370,7 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       0.,
       1.);
 
-  if (coupled)
-    return {normal_dissipation(trial[largest_opening]) + trial[shear_dissipated], false};
-  return {normal_dissipation(trial[largest_opening]) + shear_dissipation(trial[largest_slip]),
-          false};
+  return {normal_dissipation(trial[largest_opening]) + shear_part, false};
 }
 } // namespace ljcz::CohesiveLaws
 
