@@ -41,11 +41,12 @@ struct BondOutcome
  *   std::vector<std::pair<std::string, double>> constants() const;
  *
  * intact_response() is called for intact points only, with `trial` equal to `old` and a
- * zero `response`; it writes the cohesive traction, tangent, stored energy and damage, and
- * its own variables. The layer adds to it the normal contact traction in compression
- * (jump[0] < 0: so a bond carries no normal traction there of its own, as a rule) and
- * friction. Internal variables must only grow as a point advances (largest openings,
- * damage, dissipated energy): the layer's advances() compares them.
+ * `response` that is zero but for the normal contact in compression (jump[0] < 0: its
+ * traction, stiffness and stored energy, which the layer puts there first); it writes the
+ * cohesive traction, tangent, stored energy and damage, adding to the contact's (a bond
+ * carries no normal traction in compression of its own, as a rule), and its own variables.
+ * The layer adds friction. Internal variables must only grow as a point advances (largest
+ * openings, damage, dissipated energy): the layer's advances() compares them.
  *
  * Optional: `Branch contact(double dn) const` for dn < 0, the bond's own normal response in
  * contact (also after breakage, so that breaking never makes the normal traction jump);
@@ -223,9 +224,18 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
 {
   trial    = old;
   response = Response<dim>();
-  // The contact branch first: friction waits for it, and it does not wait for the bond.
-  const double dn     = jump[0];
-  const Branch closed = dn < 0. ? contact(dn) : Branch();
+  // The contact branch first, straight into the response (the bond adds to it): friction
+  // waits for it, it does not wait for the bond, and it is not kept aside across the bond
+  // (the law throughput benchmark: 1-4 %, every case).
+  const double dn          = jump[0];
+  const auto   put_contact = [&] {
+    const Branch closed    = contact(dn);
+    response.traction[0]   = closed.traction;
+    response.tangent[0][0] = closed.stiffness;
+    response.stored_energy = closed.energy;
+  };
+  if (dn < 0.)
+    put_contact();
 
   if (!old.broken)
     {
@@ -240,17 +250,12 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
           response.stored_energy   = 0.;
           response.damage          = 1.;
           response.opening_softens = false;
+          if (dn < 0.)
+            put_contact();
         }
     }
   else
     response.damage = 1.;
-
-  if (dn < 0.)
-    {
-      response.traction[0] += closed.traction;
-      response.tangent[0][0] += closed.stiffness;
-      response.stored_energy += closed.energy;
-    }
 
   // One copy of the friction code per pressure rule, so that the default one carries no
   // test of it (the law throughput benchmark: 2-4 % in the compression+friction cases).

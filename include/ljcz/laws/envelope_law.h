@@ -323,9 +323,8 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
       else
         {
           const auto scale = [&](const double g_old, const double g) {
-            trial[shear_dissipated] =
-                old[shear_dissipated] + (g_old - g) * sliding.energy +
-                g * shear_dissipation_increase(kappa_s, trial[largest_slip]);
+            trial[shear_dissipated] = old[shear_dissipated] + (g_old - g) * sliding.energy +
+                                      g * shear_dissipation_increase(kappa_s, trial[largest_slip]);
             secant *= g;
             sliding.traction *= g;
             sliding.stiffness *= g;
