@@ -45,18 +45,19 @@ DirectTangentSolver::factorise()
       analysed = &epetra;
     }
   ++spent.factorisations;
-  // A tangent can be singular along the path (MUMPS: INFOG(1) = -10 at an iterate of the
-  // 20 mm cylinder 50 steps past its peak, its faces softening and sliding): a failed
-  // Newton iteration, which the step control cuts back, not the end of the run. Every
-  // rank takes the same branch, since the next Newton iteration is collective.
+  // A tangent can be singular along the path (MUMPS: INFOG(1) = -10 on the 20 mm UCS
+  // cylinder far past its peak, doc/ucs.md, and on a block on rollers only,
+  // tests/free_specimen.py): a failed Newton iteration, which the step control cuts back,
+  // not the end of the run. Every rank takes the same branch, since the next Newton
+  // iteration is collective.
   int local = amesos->NumericFactorization() == 0 ? 1 : 0;
-  int       every = 0;
+  int every = 0;
   epetra.Comm().MinAll(&local, &every, 1);
   const bool factorised = every == 1;
   spent.factorisation_seconds += clock.wall_time();
   if (!factorised)
     failure_message = "the numeric factorisation of the tangent failed (" + solver_name +
-                      ": singular or too ill-conditioned; from the first step on, the "
+                      ": singular or too ill-conditioned; if from the first step on, the "
                       "specimen is free to move: check its Boundary condition entries)";
   factors_current = factorised;
   return factorised;
