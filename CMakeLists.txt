@@ -68,6 +68,20 @@ endif()
 if(NOT LJCZ_PYTHON)
   message(FATAL_ERROR "the tests need python3 on the PATH (scripts/install-dependencies.sh)")
 endif()
+# Each test's MPI processes keep their Open MPI session directory under a base of their own.
+# Under one shared base, processes of tests that ctest -j2 runs at once share it, and one
+# that ends can remove it under another that starts ("MPI_Init_thread ... on a NULL
+# communicator", session_dir.c: No such file or directory; seen once in a suite run).
+# Called at the end of every directory that adds tests.
+function(ljcz_separate_mpi_sessions)
+  get_property(directory_tests DIRECTORY PROPERTY TESTS)
+  foreach(test_name ${directory_tests})
+    set(session_base ${CMAKE_BINARY_DIR}/mpi-sessions/${test_name})
+    file(MAKE_DIRECTORY ${session_base})
+    set_property(TEST ${test_name} APPEND
+                 PROPERTY ENVIRONMENT "OMPI_MCA_orte_tmpdir_base=${session_base}")
+  endforeach()
+endfunction()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)
 add_subdirectory(tutorials)

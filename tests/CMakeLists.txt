@@ -99,3 +99,5 @@ set_tests_properties(doc_references PROPERTIES LABELS "doc")
 add_test(NAME parameters_doc
          COMMAND ${LJCZ_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/parameters_doc.py $<TARGET_FILE:ljcz> --check)
 set_tests_properties(parameters_doc PROPERTIES LABELS "doc")
+
+ljcz_separate_mpi_sessions()

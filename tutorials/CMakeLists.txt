@@ -22,3 +22,5 @@ foreach(step ${steps})
     ljcz_add_tutorial(${step})
   endif()
 endforeach()
+
+ljcz_separate_mpi_sessions()
