@@ -116,24 +116,26 @@ QuasiStaticSolver<dim, VectorType>::review(const LoadStage &stage,
   // step jumped over structure in the response. (Only under displacement control: the
   // path constraints size their steps by opening or energy, and their steps pass
   // turning points of the force, where the trapezoidal rule is poor by nature.)
-  // At the smallest increment the step fails instead, so that the cutbacks end the run
-  // (else the halving goes on past round-off: increments of 0 m once a singular tangent
-  // had let a specimen free to move slide off its supports).
-  if (converged && displacement && !energy_consistent(false) &&
-      std::abs(step) <= stepping.minimum_increment)
-    {
-      converged = false;
-      rejection = "its work misses the energy it stored and dissipated, at Path "
-                  "following/Minimum increment";
-    }
+  // Halved, it is redone; at the smallest increment it fails instead, so that the cutbacks
+  // end the run (else the halving goes on past round-off: increments of 0 m once a
+  // singular tangent had let a specimen free to move slide off its supports).
   if (converged && displacement && !energy_consistent(false))
     {
-      restore();
-      double &increment = control.increment(mode);
-      increment *= 0.5;
-      pcout << "    step rejected by the energy check: increment " << scientific(increment, 3)
-            << std::endl;
-      return Verdict::redo;
+      if (std::abs(step) <= stepping.minimum_increment)
+        {
+          converged = false;
+          rejection = "its work misses the energy it stored and dissipated, at Path "
+                      "following/Minimum increment";
+        }
+      else
+        {
+          restore();
+          double &increment = control.increment(mode);
+          increment *= 0.5;
+          pcout << "    step rejected by the energy check: increment " << scientific(increment, 3)
+                << std::endl;
+          return Verdict::redo;
+        }
     }
   // The run's energy balance is the sum of what the trapezoidal rule misses in each
   // step, largest where the interface bends the path: near the peak of a brittle face,
