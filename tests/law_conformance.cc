@@ -21,7 +21,12 @@
  *     pure Mode I (pure Mode II) a point dissipates the law's G_I (G_II), by its own account
  *     and by the path work minus what is stored at the end; the dissipation never decreases;
  *  6. friction slides at tan(phi) times the pressure of the evaluated state, or of the
- *     committed one under `Friction pressure = last step`.
+ *     committed one under `Friction pressure = last step`;
+ *  7. held sides (Newton's active set): evaluate_on_branches() without sides held, and
+ *     with the sides it reports held, is evaluate() bit for bit and reports the same sides;
+ *     held on the other side of every kink, the response is smooth there and its tangent
+ *     passes check 2 (the other kinks: one-sided), so that Newton holding sides converges
+ *     quadratically.
  */
 
 #include <ljcz/laws/contact_layer.h>
@@ -275,6 +280,12 @@ make_probes(const CohesiveLaw<dim> &law, Random &random, const unsigned int per_
       const double dn   = mode < 2. ? random(0.02, 0.9) * F.peak_opening : 0.;
       const double s    = mode > 1. ? random(0.02, 0.9) * F.peak_slip : 0.;
       add("pre-peak", virgin, jump_of<dim>(dn, s * tangent_direction<dim>(random)));
+      // Opened and slipped before the peaks, then partly closed: below a history that the
+      // Mohr-Coulomb strength factor still follows.
+      const Tensor<1, dim> below =
+          jump_of<dim>(random(0.3, 0.9) * F.peak_opening,
+                       random(0.1, 0.9) * F.peak_slip * tangent_direction<dim>(random));
+      add("pre-peak unloading", committed_after<dim>(law, {below}), random(0.1, 0.9) * below);
 
       const Tensor<1, dim>  kappa = softened();
       const PointState<dim> past  = committed_after<dim>(law, {kappa});
@@ -312,10 +323,13 @@ make_probes(const CohesiveLaw<dim> &law, Random &random, const unsigned int per_
             Tensor<1, dim> load  = closed - slid.friction_slip;
             load[0]              = 0.;
             // Stick: back towards the centre of the stick range, by 0.1 to 1.9 of its
-            // radius; slip: 2.5 to 5 radii in any direction.
+            // radius, or from the centre by 0.1 to 0.9 of it (under the last step's pressure
+            // the commit from a virgin state has no pressure to slide against, and leaves
+            // no friction stress); slip: 2.5 to 5 radii in any direction.
             const Tensor<1, dim> move =
-                stick ? -random(0.1, 1.9) * range * load / load.norm()
-                      : random(2.5, 5.) * range * tangent_direction<dim>(random);
+                !stick            ? random(2.5, 5.) * range * tangent_direction<dim>(random)
+                : load.norm() > 0 ? -random(0.1, 1.9) * range * load / load.norm()
+                                  : random(0.1, 0.9) * range * tangent_direction<dim>(random);
             add(stick ? "friction stick" : "friction slip", slid, closed + move);
           }
     }
@@ -340,22 +354,36 @@ struct TangentErrors
  * away from the kink is clean). Where the state dissipates nothing, the traction must also be
  * the gradient of the stored energy (smooth columns).
  */
+/// `other_sides`: held on the other side of every kink the probe meets (check 7).
 template <int dim>
 void
 check_tangent(const std::string      &name,
               const CohesiveLaw<dim> &law,
               Random                 &random,
-              TangentErrors          &errors)
+              TangentErrors          &errors,
+              const bool              other_sides = false)
 {
   const LawFigures &F  = law.figures();
   const double      k0 = F.initial_normal_stiffness;
   for (const Probe<dim> &probe : make_probes<dim>(law, random, 30))
     {
-      const std::string key = name + " " + std::to_string(dim) + "D: " + probe.regime;
-      PointState<dim>   trial;
-      Response<dim>     r;
-      law.evaluate(probe.jump, probe.old, trial, r);
-      const bool reversible = trial.dissipation_cohesive == probe.old.dissipation_cohesive &&
+      CHECK_FINITE(probe.jump.norm());
+      const std::string key = name + " " + std::to_string(dim) + "D: " + probe.regime +
+                              (other_sides ? ", other sides held" : "");
+      PointState<dim> trial;
+      Response<dim>   r;
+      const Branches  held = law.evaluate_on_branches(probe.jump, probe.old, nullptr, trial, r) ^
+                            (Kink::opening | Kink::slip | Kink::sliding);
+      const auto respond =
+          [&](const Tensor<1, dim> &jump, PointState<dim> &state, Response<dim> &response) {
+            if (other_sides)
+              law.evaluate_on_branches(jump, probe.old, &held, state, response);
+            else
+              law.evaluate(jump, probe.old, state, response);
+          };
+      respond(probe.jump, trial, r);
+      const bool reversible = !other_sides &&
+                              trial.dissipation_cohesive == probe.old.dissipation_cohesive &&
                               trial.dissipation_friction == probe.old.dissipation_friction &&
                               trial.broken == probe.old.broken;
       const double h = 1e-6 * std::max(std::min(F.peak_opening, F.peak_slip), probe.jump.norm());
@@ -365,8 +393,10 @@ check_tangent(const std::string      &name,
       const auto at = [&](const unsigned int j, const double t) {
         Tensor<1, dim> jump = probe.jump;
         jump[j] += t;
-        const Response<dim> moved = evaluate<dim>(law, jump, probe.old);
-        Tensor<1, dim + 1>  values;
+        PointState<dim> unused;
+        Response<dim>   moved;
+        respond(jump, unused, moved);
+        Tensor<1, dim + 1> values;
         for (unsigned int i = 0; i < dim; ++i)
           values[i] = moved.traction[i];
         values[dim] = moved.stored_energy;
@@ -423,6 +453,48 @@ check_tangent(const std::string      &name,
                         probe.jump[dim - 1]);
         }
     }
+}
+
+/// Check 7, first part: no side held, or the sides reported held, is evaluate() bit for bit.
+template <int dim>
+void
+check_sides_reported(const std::string &name, const CohesiveLaw<dim> &law, Random &random)
+{
+  const auto same = [](const PointState<dim> &a,
+                       const Response<dim>   &ra,
+                       const PointState<dim> &b,
+                       const Response<dim>   &rb) {
+    bool equal = a.internal == b.internal && a.broken == b.broken &&
+                 a.dissipation_cohesive == b.dissipation_cohesive &&
+                 a.dissipation_friction == b.dissipation_friction &&
+                 a.contact_pressure == b.contact_pressure && a.friction_slip == b.friction_slip &&
+                 ra.traction == rb.traction && ra.stored_energy == rb.stored_energy &&
+                 ra.damage == rb.damage && ra.opening_softens == rb.opening_softens;
+    for (unsigned int i = 0; i < dim; ++i)
+      equal = equal && ra.tangent[i] == rb.tangent[i];
+    return equal;
+  };
+  unsigned int differing = 0, probes = 0;
+  for (const Probe<dim> &probe : make_probes<dim>(law, random, 10))
+    {
+      PointState<dim> natural, free, held;
+      Response<dim>   r_natural, r_free, r_held;
+      law.evaluate(probe.jump, probe.old, natural, r_natural);
+      const Branches sides = law.evaluate_on_branches(probe.jump, probe.old, nullptr, free, r_free);
+      const Branches again = law.evaluate_on_branches(probe.jump, probe.old, &sides, held, r_held);
+      ++probes;
+      if (!same(natural, r_natural, free, r_free) || !same(natural, r_natural, held, r_held) ||
+          again != sides)
+        {
+          ++differing;
+          std::printf("    %s %dD, %s: held sides differ from evaluate()\n",
+                      name.c_str(),
+                      dim,
+                      probe.regime.c_str());
+        }
+    }
+  CHECK_MSG(differing == 0, "held sides as reported give evaluate()'s response");
+  CHECK(probes > 0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -692,6 +764,8 @@ run_dimension(const std::vector<std::string> &names)
         const std::string label = name + ", " + variant.name;
         const auto        law   = create<dim>(law_text(name, variant.entries));
         check_tangent<dim>(label, *law, random, errors);
+        check_tangent<dim>(label, *law, random, errors, true);
+        check_sides_reported<dim>(label, *law, random);
         evaluations += check_finite<dim>(label, *law);
         check_energy<dim>(label, *law);
         check_advances<dim>(label, *law, variant.pressure_of_last_step);

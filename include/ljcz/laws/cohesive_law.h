@@ -61,6 +61,30 @@ template <int dim> struct PointState
   Tensor<1, dim> friction_slip;
 };
 
+/**
+ * The kinks of a point's response, where its traction is continuous but its tangent is not,
+ * one bit each: set when the point takes the side that advances its history (opening or
+ * slipping past the committed maximum, sliding in friction). Newton's active set holds them
+ * fixed (doc/solver.md, "Held branches"); a bit is meaningful only where the evaluation met
+ * that kink.
+ */
+namespace Kink
+{
+enum : unsigned char
+{
+  /// An intact point opening past its largest opening (the loading side of secant unloading,
+  /// and of the Mohr-Coulomb strength factor).
+  opening = 1,
+  /// An intact point slipping past its largest slip (the loading side of secant unloading).
+  slip = 2,
+  /// Coulomb friction slides (rather than sticks).
+  sliding = 4
+};
+} // namespace Kink
+
+/// A set of Kink bits.
+using Branches = unsigned char;
+
 /// What one evaluation returns besides the trial state.
 template <int dim> struct Response
 {
@@ -132,6 +156,20 @@ public:
            const PointState<dim> &old,
            PointState<dim>       &trial,
            Response<dim>         &response) const = 0;
+
+  /**
+   * evaluate() with the side of each kink given: at every kink the point meets it takes the
+   * side in `*held` instead of the one the jump selects, or, when `held` is null, the one the
+   * jump selects. Returns the sides the jump selects (what evaluate() takes) at the kinks met,
+   * the held ones elsewhere (0 without `held`): where that is `*held`, the result is
+   * evaluate()'s, bit for bit. A law that does not tell its own kinks holds friction only.
+   */
+  virtual Branches
+  evaluate_on_branches(const Tensor<1, dim>  &jump,
+                       const PointState<dim> &old,
+                       const Branches        *held,
+                       PointState<dim>       &trial,
+                       Response<dim>         &response) const = 0;
 
   /// Does `trial` go beyond `committed`: an intact point opened or slipped past its
   /// history, a point broke or slid in friction? False for elastic unloading.

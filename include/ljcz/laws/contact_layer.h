@@ -29,6 +29,42 @@ struct BondOutcome
   bool breaks = false;
 };
 
+/// The side a law takes at a kink of its response (cohesive_law.h, Kink): the one the jump
+/// selects. A law asks `choice(kink, loads)`, `loads` being whether the jump selects the
+/// side that advances the history, and takes the side it returns.
+struct NaturalChoice
+{
+  static constexpr bool holds = false;
+
+  constexpr bool
+  operator()(Branches, const bool loads) const
+  {
+    return loads;
+  }
+};
+
+/// The side given in `*held` (the one the jump selects if `held` is null); records in
+/// `natural` the sides the jump selects at the kinks met, the others as held.
+struct HeldChoice
+{
+  static constexpr bool holds = true;
+
+  explicit HeldChoice(const Branches *held)
+      : held(held), natural(held != nullptr ? *held : Branches(0))
+  {
+  }
+
+  bool
+  operator()(const Branches kink, const bool loads)
+  {
+    natural = loads ? natural | kink : natural & ~kink;
+    return held != nullptr ? (*held & kink) != 0 : loads;
+  }
+
+  const Branches *held;
+  Branches        natural;
+};
+
 /**
  * Base of the bond laws: a law proper, which the contact layer turns into a CohesiveLaw.
  * A bond law `Law<dim>` derives from BondLaw<dim> and has
@@ -47,6 +83,11 @@ struct BondOutcome
  * carries no normal traction in compression of its own, as a rule), and its own variables.
  * The layer adds friction. Internal variables must only grow as a point advances (largest
  * openings, damage, dissipated energy): the layer's advances() compares them.
+ *
+ * Optional: intact_response() as a template with a last argument `Choice &choice`, asking
+ * `choice(Kink::..., loads)` at each kink of its response and taking the side it returns
+ * (NaturalChoice, HeldChoice above; EnvelopeLaw does). Without it, Newton's active set holds
+ * the friction of this law's points only.
  *
  * Optional: `Branch contact(double dn) const` for dn < 0, the bond's own normal response in
  * contact (also after breakage, so that breaking never makes the normal traction jump);
@@ -92,6 +133,20 @@ struct HasOwnContact<Law, std::void_t<decltype(std::declval<const Law &>().conta
     : std::true_type
 {
 };
+
+template <class Law, class = void> struct TellsKinks : std::false_type
+{
+};
+template <class Law>
+struct TellsKinks<Law,
+                  std::void_t<decltype(std::declval<const Law &>().intact_response(
+                      std::declval<const Tensor<1, Law::dimension> &>(),
+                      std::declval<const InternalVariables &>(),
+                      std::declval<InternalVariables &>(),
+                      std::declval<Response<Law::dimension> &>(),
+                      std::declval<HeldChoice &>()))>> : std::true_type
+{
+};
 } // namespace internal
 
 /**
@@ -134,11 +189,30 @@ public:
     set_up(contact);
   }
 
-  void
+  // Flattened: the bond's response, its curves and the contact law are compiled into each
+  // one, as a hand-written law would be, rather than called at every evaluation (through
+  // the shared library's PLT: the compiler does not inline them on its own).
+  [[gnu::flatten]] void
   evaluate(const Tensor<1, dim>  &jump,
            const PointState<dim> &old,
            PointState<dim>       &trial,
-           Response<dim>         &response) const override;
+           Response<dim>         &response) const override
+  {
+    NaturalChoice natural;
+    respond(jump, old, trial, response, natural);
+  }
+
+  [[gnu::flatten]] Branches
+  evaluate_on_branches(const Tensor<1, dim>  &jump,
+                       const PointState<dim> &old,
+                       const Branches        *held,
+                       PointState<dim>       &trial,
+                       Response<dim>         &response) const override
+  {
+    HeldChoice choice(held);
+    respond(jump, old, trial, response, choice);
+    return choice.natural;
+  }
 
   bool
   advances(const PointState<dim> &committed, const PointState<dim> &trial) const override
@@ -171,14 +245,23 @@ private:
   void
   set_up(const ContactParameters &contact);
 
+  template <class Choice>
+  void
+  respond(const Tensor<1, dim>  &jump,
+          const PointState<dim> &old,
+          PointState<dim>       &trial,
+          Response<dim>         &response,
+          Choice                &choice) const;
+
   /// Coulomb friction with the regularised stick, added to the bond's and contact's response;
   /// `lagged`: the bound from the committed state's pressure (Friction pressure = last step).
-  template <bool lagged>
+  template <bool lagged, class Choice>
   void
   add_friction(const Tensor<1, dim>  &jump,
                const PointState<dim> &old,
                PointState<dim>       &trial,
-               Response<dim>         &response) const;
+               Response<dim>         &response,
+               Choice                &choice) const;
 
   Branch
   contact(const double dn) const
@@ -212,15 +295,14 @@ ContactLayer<Law>::set_up(const ContactParameters &contact)
   this->law_figures.friction_coefficient = friction;
 }
 
-// Flattened: the bond's response, its curves and the contact law are compiled into this one
-// function, as a hand-written law would be, rather than called at every evaluation (through
-// the shared library's PLT: the compiler does not inline them on its own).
 template <class Law>
-[[gnu::flatten]] void
-ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
-                            const PointState<dim> &old,
-                            PointState<dim>       &trial,
-                            Response<dim>         &response) const
+template <class Choice>
+inline void
+ContactLayer<Law>::respond(const Tensor<1, dim>  &jump,
+                           const PointState<dim> &old,
+                           PointState<dim>       &trial,
+                           Response<dim>         &response,
+                           Choice                &choice) const
 {
   trial    = old;
   response = Response<dim>();
@@ -239,8 +321,11 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
 
   if (!old.broken)
     {
-      const BondOutcome outcome =
-          bond.intact_response(jump, old.internal, trial.internal, response);
+      BondOutcome outcome;
+      if constexpr (internal::TellsKinks<Law>::value)
+        outcome = bond.intact_response(jump, old.internal, trial.internal, response, choice);
+      else
+        outcome = bond.intact_response(jump, old.internal, trial.internal, response);
       trial.dissipation_cohesive = outcome.dissipation;
       if (outcome.breaks)
         {
@@ -262,19 +347,20 @@ ContactLayer<Law>::evaluate(const Tensor<1, dim>  &jump,
   if (friction > 0.)
     {
       if (pressure_of_last_step)
-        add_friction<true>(jump, old, trial, response);
+        add_friction<true>(jump, old, trial, response, choice);
       else
-        add_friction<false>(jump, old, trial, response);
+        add_friction<false>(jump, old, trial, response, choice);
     }
 }
 
 template <class Law>
-template <bool lagged>
+template <bool lagged, class Choice>
 void
 ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
                                 const PointState<dim> &old,
                                 PointState<dim>       &trial,
-                                Response<dim>         &response) const
+                                Response<dim>         &response,
+                                Choice                &choice) const
 {
   Tensor<1, dim> slip   = jump;
   slip[0]               = 0.;
@@ -285,12 +371,23 @@ ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
   Tensor<1, dim> trial_stress = stick_stiffness * (slip - old.friction_slip);
   trial_stress[0]             = 0.;
   const double norm           = trial_stress.norm();
-  if (bound > 0. && norm <= bound)
+  if (bound > 0. && !choice(Kink::sliding, !(norm <= bound)))
     {
       response.traction += trial_stress;
       for (unsigned int i = 1; i < dim; ++i)
         response.tangent[i][i] += stick_stiffness;
       response.stored_energy += 0.5 * norm * norm / stick_stiffness;
+    }
+  else if (Choice::holds && bound > 0. && norm < 0.5 * bound)
+    {
+      // Held sliding deep inside the cone: bound t / |t| would turn over where the trial
+      // stress t passes zero, a jump Newton holding it cannot cross (the direct shear box
+      // held from its first iteration never converged); continued by bound t / (bound / 2)
+      // below |t| = bound / 2, it passes zero. Never kept: the jump selects sticking here.
+      response.traction += 2. * trial_stress;
+      for (unsigned int i = 1; i < dim; ++i)
+        response.tangent[i][i] += 2. * stick_stiffness;
+      response.stored_energy += 2. * norm * norm / stick_stiffness;
     }
   else if (bound > 0.)
     {

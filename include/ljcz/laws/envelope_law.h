@@ -71,11 +71,15 @@ enum Index : unsigned int
 template <int dim, class Envelope> class EnvelopeLaw : public BondLaw<dim>
 {
 public:
+  /// The bond law's response (contact_layer.h); `choice` picks the side at the kinks of
+  /// secant unloading and of the strength factor's history (Kink::opening, Kink::slip).
+  template <class Choice>
   BondOutcome
   intact_response(const Tensor<1, dim>    &jump,
                   const InternalVariables &old,
                   InternalVariables       &trial,
-                  Response<dim>           &response) const;
+                  Response<dim>           &response,
+                  Choice                  &choice) const;
 
   /// Declare `Shear strength in tension` (inside the law's subsection).
   static void
@@ -97,13 +101,15 @@ protected:
   Envelope envelope;
 
 private:
-  /// An intact point opening by dn >= 0 with committed maximum kappa.
+  /// An intact point opening by dn >= 0 with committed maximum kappa, on the curve if it
+  /// `loads` (dn >= kappa, or held there) or kappa is before secant unloading.
   Branch
-  opening_branch(double dn, double kappa) const;
+  opening_branch(double dn, double kappa, bool loads) const;
 
-  /// An intact point slipping by s >= 0 with committed maximum kappa; also returns traction / s.
+  /// An intact point slipping by s >= 0 with committed maximum kappa, on the curve if it
+  /// `loads` (s >= kappa, or held there); also returns traction / s.
   Branch
-  slip_branch(double s, double kappa, double &secant) const;
+  slip_branch(double s, double kappa, bool loads, double &secant) const;
 
   /// The point breaks at opening dn and slip s: its internal variables, and it returns the
   /// dissipation (the caller reports the break). Out of line (the contact layer's evaluate()
@@ -187,9 +193,11 @@ EnvelopeLaw<dim, Envelope>::shear_strength_factor(const double kappa) const
 
 template <int dim, class Envelope>
 inline Branch
-EnvelopeLaw<dim, Envelope>::opening_branch(const double dn, const double kappa) const
+EnvelopeLaw<dim, Envelope>::opening_branch(const double dn,
+                                           const double kappa,
+                                           const bool   loads) const
 {
-  if (dn >= kappa || kappa <= envelope.secant_opening)
+  if (loads || kappa <= envelope.secant_opening)
     {
       Branch on_curve = envelope.tension(dn);
       if (dn > envelope.secant_opening)
@@ -202,9 +210,12 @@ EnvelopeLaw<dim, Envelope>::opening_branch(const double dn, const double kappa) 
 
 template <int dim, class Envelope>
 inline Branch
-EnvelopeLaw<dim, Envelope>::slip_branch(const double s, const double kappa, double &secant) const
+EnvelopeLaw<dim, Envelope>::slip_branch(const double s,
+                                        const double kappa,
+                                        const bool   loads,
+                                        double      &secant) const
 {
-  if (s >= kappa || kappa <= envelope.secant_slip)
+  if (loads || kappa <= envelope.secant_slip)
     {
       Branch on_curve = envelope.shear(s, secant);
       if (s > envelope.secant_slip)
@@ -252,17 +263,17 @@ EnvelopeLaw<dim, Envelope>::breakage(const double             dn,
   trial[largest_slip]    = std::max(kappa_s, s_break);
   if (coupled)
     {
-      const double shear_stored = slip_branch(s_break, kappa_s, unused).energy;
+      const double shear_stored = slip_branch(s_break, kappa_s, s_break >= kappa_s, unused).energy;
       const double g_old        = shear_strength_factor(kappa_n).first;
       const double g            = shear_strength_factor(trial[largest_opening]).first;
       trial[shear_dissipated] =
           old[shear_dissipated] + (g_old - g) * shear_stored +
           g * (shear_dissipation(trial[largest_slip]) - shear_dissipation(kappa_s));
       return normal_dissipation(trial[largest_opening]) + trial[shear_dissipated] +
-             opening_branch(dn_break, kappa_n).energy + g * shear_stored;
+             opening_branch(dn_break, kappa_n, dn_break >= kappa_n).energy + g * shear_stored;
     }
-  const double stored =
-      opening_branch(dn_break, kappa_n).energy + slip_branch(s_break, kappa_s, unused).energy;
+  const double stored = opening_branch(dn_break, kappa_n, dn_break >= kappa_n).energy +
+                        slip_branch(s_break, kappa_s, s_break >= kappa_s, unused).energy;
   return normal_dissipation(trial[largest_opening]) + shear_dissipation(trial[largest_slip]) +
          stored;
 }
@@ -278,11 +289,13 @@ EnvelopeLaw<dim, Envelope>::shear_dissipation_increase(const double kappa_s,
 }
 
 template <int dim, class Envelope>
+template <class Choice>
 BondOutcome
 EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
                                             const InternalVariables &old,
                                             InternalVariables       &trial,
-                                            Response<dim>           &response) const
+                                            Response<dim>           &response,
+                                            Choice                  &choice) const
 {
   using namespace EnvelopeState;
   const double   dn   = jump[0];
@@ -295,19 +308,25 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
   if (envelope.breaks(std::max(dn, 0.), s))
     return {breakage(dn, s, old, trial), true};
 
+  // Past its history an opening moves the secant and the strength factor: a kink there once
+  // either follows the history. A point held on the unloading side keeps its history.
+  bool opens = false;
   if (dn >= 0.)
     {
-      const Branch opening     = opening_branch(dn, kappa_n);
+      opens = coupled || kappa_n > envelope.secant_opening ? choice(Kink::opening, dn >= kappa_n)
+                                                           : dn >= kappa_n;
+      const Branch opening     = opening_branch(dn, kappa_n, opens);
       response.traction[0]     = opening.traction;
       response.tangent[0][0]   = opening.stiffness;
       response.stored_energy   = opening.energy;
-      trial[largest_opening]   = std::max(kappa_n, dn);
-      response.opening_softens = dn > envelope.peak_opening && dn >= kappa_n;
+      trial[largest_opening]   = std::max(kappa_n, Choice::holds && !opens ? kappa_n : dn);
+      response.opening_softens = dn > envelope.peak_opening && opens;
     }
 
-  double secant       = 0.;
-  Branch sliding      = slip_branch(s, kappa_s, secant);
-  trial[largest_slip] = std::max(kappa_s, s);
+  const bool slips    = kappa_s <= envelope.secant_slip || choice(Kink::slip, s >= kappa_s);
+  double     secant   = 0.;
+  Branch     sliding  = slip_branch(s, kappa_s, slips, secant);
+  trial[largest_slip] = std::max(kappa_s, Choice::holds && !slips ? kappa_s : s);
   // The shear curve's part of the cohesive dissipation.
   double shear_part = 0.;
   if (coupled)
@@ -336,8 +355,9 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
                                    ? shear_strength_factor(trial[largest_opening])
                                    : old_factor;
           // While the opening pushes kappa_n, T_s = g(dn) secant slip also varies with dn (at
-          // dn = kappa_n the slope of the loading side, as for the normal curve).
-          if (dn >= 0. && dn >= kappa_n)
+          // dn = kappa_n the slope of the loading side, as for the normal curve; held there
+          // below kappa_n, g stays).
+          if (opens && dn >= kappa_n)
             for (unsigned int i = 1; i < dim; ++i)
               response.tangent[i][0] = dg * secant * slip[i];
           scale(old_factor.first, g);
