@@ -43,6 +43,7 @@ ljcz_add_run_test(scene_snapback "scene;path-following"
                   ${CMAKE_SOURCE_DIR}/prm/mode_I_snapback.prm)
 ljcz_add_run_test(stability_battery "stability" ${CMAKE_CURRENT_BINARY_DIR}/stability_battery.md)
 ljcz_add_run_test(free_specimen "stability" ${CMAKE_SOURCE_DIR})
+ljcz_add_run_test(held_branches "solver;friction" ${CMAKE_SOURCE_DIR})
 ljcz_add_run_test(scene_peer_bar "scene;condensation"
                   ${CMAKE_SOURCE_DIR}/prm/peer_bar_bilinear.prm)
 ljcz_add_run_test(scene_mode_II "scene;friction" ${CMAKE_SOURCE_DIR}/prm/mode_II.prm)

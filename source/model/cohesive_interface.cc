@@ -128,6 +128,8 @@ CohesiveInterface<dim>::initialize(
   reference_jumps = jumps;
   tractions.assign(weights.size(), dealii::Tensor<1, dim>());
   tangents.assign(weights.size(), dealii::Tensor<2, dim>());
+  selected.assign(weights.size(), 0);
+  held = selected;
   local_values.resize(n_fd);
   local_residual.reinit(n_fd);
   local_tangent.reinit(n_fd, n_fd);
@@ -194,6 +196,13 @@ CohesiveInterface<dim>::dissipating_points(std::vector<bool> &flags) const
   flags.resize(weights.size());
   for (unsigned int p = 0; p < weights.size(); ++p)
     flags[p] = trial[p].dissipation_cohesive > committed[p].dissipation_cohesive;
+}
+
+template <int dim>
+unsigned int
+CohesiveInterface<dim>::points_off_their_branches(MPI_Comm communicator) const
+{
+  return dealii::Utilities::MPI::sum(off_branches, communicator);
 }
 
 template <int dim>

@@ -63,9 +63,26 @@ BorderedNewton<dim, VectorType>::solve(
   std::vector<bool>       dissipating, dissipating_before, switched;
   std::vector<double>     over_tolerance;
 
+  // The active set (doc/solver.md, "Held branches"): from iteration hold_from on, every point
+  // keeps the sides of its kinks that its jump selected then, and a solution is accepted only
+  // on the sides its jumps select; where those are not the sides held, the points take them
+  // and Newton goes on from there (a round, with an iteration budget of its own).
+  const unsigned int hold_from = parameters.hold_branches_from;
+  struct SelectOnReturn
+  {
+    CohesiveInterface<dim> &interface;
+    ~SelectOnReturn()
+    {
+      interface.set_branch_rule(CohesiveInterface<dim>::BranchRule::selects);
+    }
+  } select_on_return{interface};
+  unsigned int rounds = 0, round_start = 0;
+
   NewtonResult result;
   for (unsigned int it = 0;; ++it)
     {
+      if (hold_from > 0 && it == hold_from)
+        interface.hold_selected_branches();
       if (watch_branches)
         {
           interface.dissipating_points(dissipating);
@@ -94,10 +111,63 @@ BorderedNewton<dim, VectorType>::solve(
         }
       if (!std::isfinite(result.residual))
         return result;
-      if (constraints_met && (it > 0 || !update_once) &&
-          result.residual <=
-              std::max(parameters.residual_tolerance * scale, system.roundoff_floor()))
+      const double tolerance =
+          std::max(parameters.residual_tolerance * scale, system.roundoff_floor());
+      over_tolerance.push_back(result.residual / tolerance);
+      if (constraints_met && (it > 0 || !update_once) && result.residual <= tolerance)
         {
+          // Held points whose jumps select other sides: the state on the sides selected is
+          // the solution if it meets the tolerance too, or the branch tolerance (points at a
+          // kink, whose sides every round swaps; the held state is not kept: friction held
+          // sliding inside its cone would dissipate a negative energy). Else Newton goes on
+          // from the sides selected, held there.
+          if (hold_from > 0 && it >= hold_from)
+            if (const unsigned int off = interface.points_off_their_branches(comm); off > 0)
+              {
+                interface.set_branch_rule(CohesiveInterface<dim>::BranchRule::records);
+                {
+                  dealii::TimerOutput::Scope scope(timers, "assembly");
+                  system.evaluate(x, loads, false);
+                }
+                const double selected_residual = system.residual().l2_norm();
+                constraint_values();
+                bool selected_met = true;
+                for (unsigned int i = 0; i < n_b; ++i)
+                  selected_met &= std::isfinite(g[i]) &&
+                                  std::abs(g[i]) <= borders[i]->tolerance(system, x, loads);
+                const bool solves = selected_met && selected_residual <= tolerance;
+                const bool close =
+                    selected_met && selected_residual <= parameters.branch_tolerance * scale;
+                interface.hold_selected_branches();
+                {
+                  dealii::TimerOutput::Scope scope(timers, "assembly");
+                  system.evaluate(x, loads, true);
+                }
+                result.residual = system.residual().l2_norm();
+                constraint_values();
+                if (close && !solves)
+                  out << "      accepted within the branch tolerance, " << off
+                      << " points having changed sides: |R| = " << std::scientific
+                      << std::setprecision(2) << selected_residual / scale << " of the force scale"
+                      << std::defaultfloat << std::endl;
+                if (!solves && !close)
+                  {
+                    if (parameters.verbose)
+                      out << "      " << off
+                          << " points off their held sides (|R| = " << std::scientific
+                          << std::setprecision(2) << selected_residual / scale
+                          << " of the force scale on the sides selected): held there"
+                          << std::defaultfloat << std::endl;
+                    if (rounds == parameters.branch_rounds)
+                      {
+                        result.branches_cycled = true;
+                        return result;
+                      }
+                    ++rounds;
+                    round_start = it;
+                    continue;
+                  }
+              }
           result.converged  = true;
           result.iterations = it;
           tangent_current   = true;
@@ -110,17 +180,16 @@ BorderedNewton<dim, VectorType>::solve(
       // tolerance at max_iterations. (The SCB band's secant retries: 48 iterations
       // each, the ratio falling 1-5 % per three of them, none converged; a quadratic
       // convergence after a slow start is faster than 10 % an iteration.)
-      over_tolerance.push_back(result.residual / std::max(parameters.residual_tolerance * scale,
-                                                          system.roundoff_floor()));
       constexpr unsigned int window  = 4;
+      const unsigned int     last    = round_start + max_iterations;
       bool                   stalled = false;
-      if (it >= 2 * window && it < max_iterations && over_tolerance[it] > 1.)
+      if (it >= round_start + 2 * window && it < last && over_tolerance[it] > 1.)
         {
           const double rate =
               std::pow(over_tolerance[it] / over_tolerance[it - window], 1. / window);
-          stalled = rate > 0.9 && over_tolerance[it] * std::pow(rate, max_iterations - it) > 1.;
+          stalled = rate > 0.9 && over_tolerance[it] * std::pow(rate, last - it) > 1.;
         }
-      if (it == max_iterations || stalled)
+      if (it == last || stalled)
         {
           // Points still switch in at least two of the last four iterations.
           result.branches_cycled =
@@ -191,6 +260,8 @@ BorderedNewton<dim, VectorType>::solve(
         start_loads[i] = loads[borders[i]->bordered_load()];
       start_x      = x;
       double alpha = 1.;
+      if (hold_from > 0 && it + 1 == hold_from)
+        interface.set_branch_rule(CohesiveInterface<dim>::BranchRule::records);
       // A trial the search rejects needs no tangent: only the accepted one is factorised
       // (the residual does not depend on whether the tangent is built).
       for (unsigned int search = 0;; ++search)

@@ -29,6 +29,32 @@ NewtonParameters::declare_parameters(ParameterHandler &prm)
                     "false",
                     Patterns::Bool(),
                     "Print the residual of every Newton iteration (shows the convergence rate).");
+  prm.declare_entry(
+      "Hold branches from iteration",
+      "0",
+      Patterns::Integer(0),
+      "An active set for responses with many kinks (friction that sticks or slides, secant "
+      "unloading): from this Newton iteration of each step on, every cohesive point keeps the "
+      "side of each kink its jump selected then, so that Newton solves a smooth problem and "
+      "cannot cycle between sides; a solution is accepted only where every point's jump "
+      "selects the sides it was held on (else those points switch, see Branch rounds). 0: "
+      "never (each iteration takes the sides the jumps select) [-]; range >= 0.");
+  prm.declare_entry("Branch rounds",
+                    "4",
+                    Patterns::Integer(0),
+                    "Hold branches from iteration > 0: how often a converged solve whose points "
+                    "are not all on the sides their jumps select may switch those points and "
+                    "solve again (each time with Maximum iterations of its own) before the "
+                    "step is cut back [-]; range >= 0.");
+  prm.declare_entry(
+      "Branch tolerance",
+      "0",
+      Patterns::Double(0.),
+      "Hold branches from iteration > 0: a converged solve whose points are not all on the sides "
+      "their jumps select is kept as it is where those sides would change its residual by at "
+      "most this fraction of the force scale (points that sit at a kink, which every round moves "
+      "to its other side); 0: only states whose every point is on the side its jump selects "
+      "[-]; range [0, 1).");
   prm.leave_subsection();
 }
 
@@ -40,7 +66,14 @@ NewtonParameters::parse_parameters(ParameterHandler &prm)
   residual_tolerance = prm.get_double("Residual tolerance");
   line_search_steps  = prm.get_integer("Line search steps");
   verbose            = prm.get_bool("Verbose");
+  hold_branches_from = prm.get_integer("Hold branches from iteration");
+  branch_rounds      = prm.get_integer("Branch rounds");
+  branch_tolerance   = prm.get_double("Branch tolerance");
   prm.leave_subsection();
+  check_entry(branch_tolerance < 1.,
+              "Nonlinear solver/Branch tolerance",
+              branch_tolerance,
+              "a value in [0, 1)");
   check_entry(residual_tolerance > 0. && residual_tolerance < 1.,
               "Nonlinear solver/Residual tolerance",
               residual_tolerance,

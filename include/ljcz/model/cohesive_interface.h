@@ -126,7 +126,7 @@ public:
   void
   serialize(Archive &archive)
   {
-    const std::size_t n = committed.size();
+    const std::size_t                              n = committed.size();
     archive &committed &previous &committed_jumps &reference_jumps;
     AssertThrow(committed.size() == n && previous.size() == n,
                 dealii::ExcMessage("a checkpoint has the states of a different interface"));
@@ -149,6 +149,39 @@ public:
   {
     secant_softening = secant;
   }
+
+  /**
+   * How evaluate() takes the sides of the points' kinks (cohesive_law.h, Kink), for Newton's
+   * active set (doc/solver.md, "Held branches"): `selects`, as the jumps select them;
+   * `records`, the same, remembering them; `holds`, as they were remembered or last
+   * selected at hold_selected_branches(), counting the points whose jump selects other sides.
+   */
+  enum class BranchRule
+  {
+    selects,
+    records,
+    holds
+  };
+
+  void
+  set_branch_rule(const BranchRule rule)
+  {
+    branch_rule = rule;
+  }
+
+  /// From now on evaluate() holds every point on the sides its jump selected at the last
+  /// evaluation that recorded or held them.
+  void
+  hold_selected_branches()
+  {
+    held        = selected;
+    branch_rule = BranchRule::holds;
+  }
+
+  /// The points whose jump selects other sides than those held, at the last evaluation
+  /// (under `holds`), over all ranks.
+  unsigned int
+  points_off_their_branches(MPI_Comm communicator) const;
 
   /// Did the last evaluated state open or slip any intact point beyond its history, or
   /// slide any point in friction (over all ranks)? False for elastic unloading.
@@ -315,6 +348,8 @@ private:
   std::vector<const CohesiveLaws::CohesiveLaw<dim> *> face_law;
 
   bool         secant_softening = false;
+  BranchRule   branch_rule      = BranchRule::selects;
+  unsigned int off_branches     = 0;
   unsigned int n_q              = 0;
   unsigned int n_fd             = 0;
   unsigned int global_offset    = 0;
@@ -336,6 +371,8 @@ private:
   std::vector<dealii::Tensor<1, dim>> reference_jumps;
   std::vector<dealii::Tensor<1, dim>> tractions;
   std::vector<dealii::Tensor<2, dim>> tangents;
+  std::vector<CohesiveLaws::Branches> selected;
+  std::vector<CohesiveLaws::Branches> held;
 
   // Scratch of the face loop.
   std::vector<double>        local_values;
@@ -349,6 +386,7 @@ void
 CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent, Sink &&sink)
 {
   Response response;
+  off_branches = 0;
   for (unsigned int face = 0; face < face_dofs.size(); ++face)
     {
       const auto                           &dofs = face_dofs[face];
@@ -367,7 +405,15 @@ CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent,
           for (unsigned int j = 0; j < n_fd; ++j)
             jump += local_values[j] * b[j];
 
-          law.evaluate(jump, committed[point], trial[point], response);
+          if (branch_rule == BranchRule::selects)
+            law.evaluate(jump, committed[point], trial[point], response);
+          else
+            {
+              const bool holds = branch_rule == BranchRule::holds;
+              selected[point]  = law.evaluate_on_branches(
+                  jump, committed[point], holds ? &held[point] : nullptr, trial[point], response);
+              off_branches += holds && selected[point] != held[point] ? 1 : 0;
+            }
           jumps[point]     = jump;
           tractions[point] = response.traction;
           stored[point]    = response.stored_energy;

@@ -15,6 +15,16 @@ struct NewtonParameters
   double       residual_tolerance = 1e-8;
   unsigned int line_search_steps  = 4;
   bool         verbose            = false;
+  /// The active set: from this iteration of each solve on the points keep the sides of their
+  /// kinks (0: never, every iteration takes the sides the jumps select).
+  unsigned int hold_branches_from = 0;
+  /// How often a held solve may move the points off their held sides onto those selected
+  /// and go on, before the step fails.
+  unsigned int branch_rounds = 4;
+  /// A converged held solve whose points are not all on the sides their jumps select is
+  /// accepted, on the sides selected, where its residual there is at most this fraction of
+  /// the force scale.
+  double branch_tolerance = 0.;
 
   static void
   declare_parameters(dealii::ParameterHandler &prm);
