@@ -352,9 +352,9 @@ struct TangentErrors
  * central differences change with the step; there the law's tangent must be one of the two
  * one-sided slopes (second-order one-sided differences, truncation (h/L)^2 ~ 1e-12: the side
  * away from the kink is clean). Where the state dissipates nothing, the traction must also be
- * the gradient of the stored energy (smooth columns).
+ * the gradient of the stored energy (smooth columns). With `other_sides`, the law is held on
+ * the other side of every kink the probe meets (check 7).
  */
-/// `other_sides`: held on the other side of every kink the probe meets (check 7).
 template <int dim>
 void
 check_tangent(const std::string      &name,
