@@ -124,11 +124,15 @@ BorderedNewton<dim, VectorType>::solve(
           if (hold_from > 0 && it >= hold_from)
             if (const unsigned int off = interface.points_off_their_branches(comm); off > 0)
               {
+                // With the tangent: accepted, the next step starts from it; switched, the
+                // next iteration solves with it. Held on the sides it records, the state is
+                // the same.
                 interface.set_branch_rule(CohesiveInterface<dim>::BranchRule::records);
                 {
                   dealii::TimerOutput::Scope scope(timers, "assembly");
-                  system.evaluate(x, loads, false);
+                  system.evaluate(x, loads, true);
                 }
+                interface.hold_selected_branches();
                 const double selected_residual = system.residual().l2_norm();
                 constraint_values();
                 bool selected_met = true;
@@ -138,13 +142,7 @@ BorderedNewton<dim, VectorType>::solve(
                 const bool solves = selected_met && selected_residual <= tolerance;
                 const bool close =
                     selected_met && selected_residual <= parameters.branch_tolerance * scale;
-                interface.hold_selected_branches();
-                {
-                  dealii::TimerOutput::Scope scope(timers, "assembly");
-                  system.evaluate(x, loads, true);
-                }
-                result.residual = system.residual().l2_norm();
-                constraint_values();
+                result.residual = selected_residual;
                 if (close && !solves)
                   out << "      accepted within the branch tolerance, " << off
                       << " points having changed sides: |R| = " << std::scientific
