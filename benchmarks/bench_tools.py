@@ -10,6 +10,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -24,8 +25,10 @@ def ljcz_executable():
     return path
 
 
-def run(prm_text, directory, name, ranks=1):
-    """Write a prm, run ljcz on it, return (summary dict, wall seconds of the process)."""
+def run(prm_text, directory, name, ranks=1, usage=None):
+    """Write a prm, run ljcz on it, return (summary dict, wall seconds of the process, its
+    stdout). A dict `usage` gets `max_rss_mb`: the resident memory of the largest process
+    (one rank under mpirun)."""
     os.makedirs(directory, exist_ok=True)
     output = os.path.join(directory, name)
     prm = os.path.join(directory, name + ".prm")
@@ -37,12 +40,21 @@ def run(prm_text, directory, name, ranks=1):
         command = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(ranks)] + command
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     start = time.perf_counter()
-    result = subprocess.run(command, capture_output=True, text=True, env=env)
-    elapsed = time.perf_counter() - start
-    if result.returncode not in (0, 2):
-        sys.exit("ljcz failed on %s:\n%s" % (prm, result.stderr))
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        process = subprocess.Popen(command, stdout=out, stderr=err, text=True, env=env)
+        # wait4: this process's own resource usage, its ranks included.
+        _, status, resources = os.wait4(process.pid, 0)
+        process.returncode = os.waitstatus_to_exitcode(status)
+        elapsed = time.perf_counter() - start
+        out.seek(0)
+        err.seek(0)
+        stdout, stderr = out.read(), err.read()
+    if usage is not None:
+        usage["max_rss_mb"] = resources.ru_maxrss / 1024.
+    if process.returncode not in (0, 2):
+        sys.exit("ljcz failed on %s:\n%s" % (prm, stderr))
     with open(os.path.join(output, "summary.json")) as handle:
-        return json.load(handle), elapsed, result.stdout
+        return json.load(handle), elapsed, stdout
 
 
 def write_csv(name, header, rows):

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Fracture pattern of the UCS cylinder (prm/ucs.prm): where the faces failed, and its plane.
 
-    /usr/bin/python3 benchmarks/ucs_fracture_pattern.py [--size 0.02] [--output DIR]
+    /usr/bin/python3 benchmarks/ucs_fracture_pattern.py [--size 0.02] [--output DIR] [--png NAME]
 
 Runs prm/ucs.prm on the mesh of --size (20 mm: the committed meshes/ucs_cylinder_20mm.msh;
 other sizes are meshed by gmsh from meshes/ucs_cylinder.geo) to 50 % past its peak, or
@@ -11,8 +11,8 @@ summary.json's fracture_plane_angle comes from, beside the stress and the crack 
 against the strain (history.csv). It fits that plane again here, from the VTU's faces
 (centroids weighted by area; the run fits its quadrature points), and prints both.
 
-Writes results/ucs_fracture_pattern.png (when matplotlib is available) and prints the
-figures.
+Writes results/ucs_fracture_pattern.png, or results/NAME (when matplotlib is available), and
+prints the figures.
 """
 
 import argparse
@@ -79,6 +79,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--size", type=float, default=0.02)
     parser.add_argument("--output", default="")
+    parser.add_argument("--png", default="ucs_fracture_pattern.png")
     args = parser.parse_args()
     output = args.output or run(args.size, tempfile.mkdtemp(prefix="ljcz-ucs-pattern-"))
     summary = json.load(open(os.path.join(output, "summary.json")))
@@ -135,8 +136,10 @@ def main():
     ratio.plot([1e3 * e for e in strain], crack, "r-", label="crack ratio")
     ratio.set_ylabel("crack ratio (broken area / interface area)", color="r")
     ratio.set_ylim(0., 1.)
-    curve.set_title("element size %g mm, %d steps" % (1e3 * args.size, len(rows) - 1), fontsize=9)
-    b.save_plot(plt, figure, "ucs_fracture_pattern.png")
+    curve.set_title("element size %g mm, %d %s steps" % (1e3 * args.size, summary["steps"],
+                                                          summary.get("solver", "implicit")),
+                    fontsize=9)
+    b.save_plot(plt, figure, args.png)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 
     /usr/bin/python3 benchmarks/ucs_mesh_study.py [--sizes 0.02 0.012 ...] [--ranks 1]
         [--strain 6e-3] [--stop 0.5] [--max-steps N] [--strategy "sparse direct"]
-        [--calibrate] [--append]
+        [--calibrate [--guesses T1 T2]] [--append] [--explicit VELOCITY]
 
 For each element size (meshes/ucs_cylinder.geo meshed by gmsh): cells, dofs, cohesive
 faces, peak axial stress and its error against the experiment (40.03 MPa) and the paper's
@@ -14,8 +14,15 @@ iterations, the wall time of the process and where it went (summary.json's Timer
 sections). The run stops at --strain (the platen's travel over the height) or when the
 stress has fallen to --stop of the peak.
 
+--explicit VELOCITY: the explicit solver (Solver/Type = explicit, undamped, the platen
+driven at VELOCITY m/s) instead of the implicit one: no Newton iterations or
+factorisations, and the effective modulus is the chord modulus (the least-squares slope of
+stress on strain between 10 % and 40 % of the peak), since the first rows of an explicit run
+are in its velocity ramp. Its files are named ..._explicit.
+
 --calibrate: the Shear strength (the one calibrated input, prm/ucs.prm) on the 8 mm mesh
-by the secant method on the peak stress, to the experiment's 40.03 MPa within 0.5 %.
+by the secant method on the peak stress, to the experiment's 40.03 MPa within 0.5 %, from
+--guesses (default 12 and 16 MPa).
 
 Writes results/ucs_mesh_study.csv, results/ucs_curves.csv (stress-strain per mesh) and
 results/ucs_stress_strain.png (when matplotlib is available). --append keeps the rows and
@@ -38,7 +45,7 @@ EXPERIMENT = (40.03e6, 4.05e-3)
 PAPER = (39.2e6, 4.30e-3)
 
 
-def prm(size, strain, stop, max_steps, strategy, shear_strength=None):
+def prm(size, strain, stop, max_steps, strategy, shear_strength=None, velocity=None):
     text = open(os.path.join(b.ROOT, "prm", "ucs.prm")).read()
     text += "\nsubsection Mesh\n set File = %s\n set Element size = %g\nend\n" % (
         os.path.join(b.ROOT, "meshes", "ucs_cylinder.geo"), size)
@@ -50,6 +57,10 @@ def prm(size, strain, stop, max_steps, strategy, shear_strength=None):
     if shear_strength is not None:
         text += ("subsection Cohesive law\n subsection Lennard-Jones\n  set Shear strength = %g\n"
                  " end\nend\n" % shear_strength)
+    if velocity is not None:
+        text += ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
+                 "  set Loading velocity = %g\n  set Damping = none\n  set History interval = 500\n"
+                 " end\nend\n" % velocity)
     return text
 
 
@@ -60,8 +71,10 @@ def youngs_modulus():
 
 def run(size, args, directory, shear_strength=None):
     name = "h%g%s" % (size * 1e3, "" if shear_strength is None else "-t%g" % (shear_strength / 1e6))
+    usage = {}
     summary, seconds, stdout = b.run(prm(size, args.strain, args.stop, args.max_steps, args.strategy,
-                                         shear_strength), directory, name, args.ranks)
+                                         shear_strength, args.explicit), directory, name, args.ranks,
+                                     usage)
     with open(os.path.join(directory, name, "history.csv")) as handle:
         reader = csv.reader(handle)
         header = next(reader)
@@ -70,26 +83,43 @@ def run(size, args, directory, shear_strength=None):
     stress = [f / AREA for f in column("platen_force")]
     strain = [u / HEIGHT for u in column("platen_displacement")]
     k = max(range(len(rows)), key=lambda i: stress[i])
+    # The explicit solver notes its peak at every time step, between the history rows.
+    peak = summary["peak_force"] / AREA if args.explicit else stress[k]
+    strain_at_peak = abs(summary["displacement_at_peak"]) / HEIGHT if args.explicit else strain[k]
     direct = re.search(r"Sparse system: (\d+) factorisations, (\S+) s; cohesive faces (\S+) s", stdout)
     factorisations, factorisation_seconds, face_seconds = (
         (int(direct.group(1)), float(direct.group(2)), float(direct.group(3))) if direct else (0, 0., 0.))
-    first = next(i for i in range(len(rows)) if strain[i] > 0.)
+    if args.explicit:
+        chord = [i for i in range(k) if 0.1 * peak <= stress[i] <= 0.4 * peak]
+        mean = lambda values: sum(values) / len(values)
+        e_mean, s_mean = mean([strain[i] for i in chord]), mean([stress[i] for i in chord])
+        E_eff = (sum((strain[i] - e_mean) * (stress[i] - s_mean) for i in chord)
+                 / sum((strain[i] - e_mean) ** 2 for i in chord))
+    else:
+        first = next(i for i in range(len(rows)) if strain[i] > 0.)
+        E_eff = stress[first] / strain[first]
+    figures = summary.get("figures", {})
+    plane = figures.get("fracture_plane_angle", {}).get("value", float("nan"))
+    thickness = figures.get("fracture_plane_thickness", {}).get("value", float("nan"))
     result = dict(size=size, cells=summary["n_cells"], dofs=summary["n_dofs"],
-                  faces=summary["n_cohesive_faces"], peak=stress[k], strain_at_peak=strain[k],
+                  faces=summary["n_cohesive_faces"], peak=peak, strain_at_peak=strain_at_peak,
                   past_peak=k < len(rows) - 1 and stress[-1] < stress[k],
-                  final_fraction=stress[-1] / stress[k] if stress[k] > 0. else 0.,
-                  E_eff=stress[first] / strain[first], steps=summary["steps"],
+                  final_fraction=stress[-1] / peak if peak > 0. else 0.,
+                  E_eff=E_eff, steps=summary["steps"], memory=usage["max_rss_mb"],
+                  plane=plane, thickness=thickness,
                   newton=summary["newton_iterations"], wall=seconds,
                   timings=summary.get("timings", {}), crack_ratio=summary["crack_ratio"],
                   balance=summary["energy_balance_error"], curve=(strain, stress),
                   message=summary["message"], factorisations=factorisations,
                   factorisation_seconds=factorisation_seconds, face_seconds=face_seconds)
     print("h = %4.1f mm: %6d cells %7d dofs %6d faces | peak %6.2f MPa (%+.1f %% exp, %+.1f %% paper) "
-          "at %.3f per mille | E_eff %.2f GPa | %d steps %d Newton | %.0f s | %s"
-          % (size * 1e3, result["cells"], result["dofs"], result["faces"], stress[k] / 1e6,
-             100. * (stress[k] / EXPERIMENT[0] - 1.), 100. * (stress[k] / PAPER[0] - 1.),
-             1e3 * strain[k], result["E_eff"] / 1e9, result["steps"], result["newton"], seconds,
-             ", ".join("%s %.1f s" % item for item in result["timings"].items())))
+          "at %.3f per mille | E_eff %.2f GPa | %d steps %d Newton | %.0f s, %.0f MB | down to %.0f %% "
+          "of the peak, crack ratio %.3g, fracture plane %.1f degrees (%.1f mm thick) | %s"
+          % (size * 1e3, result["cells"], result["dofs"], result["faces"], peak / 1e6,
+             100. * (peak / EXPERIMENT[0] - 1.), 100. * (peak / PAPER[0] - 1.),
+             1e3 * strain_at_peak, result["E_eff"] / 1e9, result["steps"], result["newton"], seconds,
+             result["memory"], 100. * result["final_fraction"], result["crack_ratio"], plane,
+             1e3 * thickness, ", ".join("%s %.1f s" % item for item in result["timings"].items())))
     print("           %d factorisations %.1f s, cohesive faces %.1f s" % (factorisations, factorisation_seconds,
                                                                         face_seconds))
     return result
@@ -97,7 +127,7 @@ def run(size, args, directory, shear_strength=None):
 
 def calibrate(args, directory):
     """Secant iterations on the Shear strength for the 8 mm peak."""
-    guesses, peaks = [12e6, 16e6], []
+    guesses, peaks = list(args.guesses), []
     for strength in guesses:
         peaks.append(run(0.008, args, directory, strength)["peak"])
     while abs(peaks[-1] / EXPERIMENT[0] - 1.) > 0.005 and len(guesses) < 6:
@@ -108,8 +138,8 @@ def calibrate(args, directory):
         print("Shear strength %.4g MPa -> peak %.3f MPa" % (strength / 1e6, peak / 1e6))
 
 
-def plot(curves):
-    """results/ucs_stress_strain.png from the rows of ucs_curves.csv."""
+def plot(curves, suffix):
+    """results/ucs_stress_strain<suffix>.png from the rows of ucs_curves<suffix>.csv."""
     plt = b.pyplot()
     if plt is None:
         return
@@ -123,7 +153,7 @@ def plot(curves):
     axes.set_xlabel("axial strain (per mille)")
     axes.set_ylabel("axial stress (MPa)")
     axes.legend()
-    b.save_plot(plt, figure, "ucs_stress_strain.png")
+    b.save_plot(plt, figure, "ucs_stress_strain%s.png" % suffix)
 
 
 def merged(name, header, rows):
@@ -154,37 +184,52 @@ def main():
     parser.add_argument("--max-steps", type=int, default=2000)
     parser.add_argument("--strategy", default="")
     parser.add_argument("--calibrate", action="store_true")
+    parser.add_argument("--guesses", type=float, nargs=2, default=[12e6, 16e6],
+                        help="the first two Shear strengths of --calibrate, Pa")
     parser.add_argument("--append", action="store_true")
+    parser.add_argument("--explicit", type=float, metavar="VELOCITY")
     args = parser.parse_args()
     directory = tempfile.mkdtemp(prefix="ljcz-ucs-")
     if args.calibrate:
         calibrate(args, directory)
         return
     E = youngs_modulus()
-    results = [run(size, args, directory) for size in args.sizes]
+    results = []
+    # Written after every run: a long study stopped half way keeps the sizes it finished.
+    for size in args.sizes:
+        results.append(run(size, args, directory))
+        write_results(results, args, E)
+
+
+def write_results(results, args, E):
     sections = sorted({key for r in results for key in r["timings"]})
     header = (["element_size_mm", "cells", "dofs", "cohesive_faces", "peak_stress_MPa",
                "error_vs_experiment", "error_vs_paper", "strain_at_peak_per_mille", "past_peak",
                "effective_youngs_modulus_GPa", "E_eff_over_E", "steps", "newton_iterations",
                "wall_seconds", "ranks", "crack_ratio", "energy_balance_error", "factorisations",
-               "seconds_factorisation", "seconds_cohesive_faces"]
+               "seconds_factorisation", "seconds_cohesive_faces", "final_stress_fraction",
+               "fracture_plane_angle_degrees", "fracture_plane_thickness_mm", "max_rss_mb"]
               + ["seconds_" + s.replace(" ", "_") for s in sections])
     rows = [[r["size"] * 1e3, r["cells"], r["dofs"], r["faces"], "%.4f" % (r["peak"] / 1e6),
              "%.4f" % (r["peak"] / EXPERIMENT[0] - 1.), "%.4f" % (r["peak"] / PAPER[0] - 1.),
              "%.4f" % (1e3 * r["strain_at_peak"]), r["past_peak"], "%.4f" % (r["E_eff"] / 1e9),
              "%.4f" % (r["E_eff"] / E), r["steps"], r["newton"], "%.1f" % r["wall"], args.ranks,
              "%.4g" % r["crack_ratio"], "%.3g" % r["balance"], r["factorisations"],
-             "%.2f" % r["factorisation_seconds"], "%.2f" % r["face_seconds"]]
+             "%.2f" % r["factorisation_seconds"], "%.2f" % r["face_seconds"],
+             "%.4f" % r["final_fraction"], "%.2f" % r["plane"], "%.2f" % (1e3 * r["thickness"]),
+             "%.0f" % r["memory"]]
             + ["%.2f" % r["timings"].get(s, 0.) for s in sections] for r in results]
     print(b.table(header, rows))
     curves = [[r["size"] * 1e3, "%.6g" % e, "%.6g" % s] for r in results
               for e, s in zip(*r["curve"])]
+    suffix = "_explicit" if args.explicit else ""
     if args.append:
-        header, rows = merged("ucs_mesh_study.csv", header, rows)
-        _, curves = merged("ucs_curves.csv", ["element_size_mm", "strain", "stress_Pa"], curves)
-    b.write_csv("ucs_mesh_study.csv", header, rows)
-    b.write_csv("ucs_curves.csv", ["element_size_mm", "strain", "stress_Pa"], curves)
-    plot(curves)
+        header, rows = merged("ucs_mesh_study%s.csv" % suffix, header, rows)
+        _, curves = merged("ucs_curves%s.csv" % suffix, ["element_size_mm", "strain", "stress_Pa"],
+                           curves)
+    b.write_csv("ucs_mesh_study%s.csv" % suffix, header, rows)
+    b.write_csv("ucs_curves%s.csv" % suffix, ["element_size_mm", "strain", "stress_Pa"], curves)
+    plot(curves, suffix)
 
 
 if __name__ == "__main__":

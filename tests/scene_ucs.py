@@ -43,7 +43,8 @@ import sys
 
 import ljcz_testing as t
 
-# The test's Shear strength: 12 MPa, not prm/ucs.prm's calibrated 15.2 MPa. At 15.2 MPa the
+# The test's Shear strength: 12 MPa, not prm/ucs.prm's calibrated 14.6 MPa (15.2 MPa before
+# the explicit calibration, where this was measured). At 15.2 MPa the
 # 20 mm run meets failed attempts (energy steps whose Newton solve cycles) from 6 steps
 # before its peak, where 2 ranks and 1 part ways (the 2-rank run stopped 2 steps short of the
 # serial peak row), and it costs 95 s in the suite against 12 s; its peak is 41.58 MPa at

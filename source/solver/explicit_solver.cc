@@ -64,15 +64,30 @@ ExplicitSolver<dim>::ExplicitSolver(DGModel<dim>           &model,
       fields(dg, output_directory, encoding)
 {
   dealii::TimerOutput::Scope scope(timers, "setup (mass, time step)");
-  for (VectorType *vector :
-       {&x, &u, &velocity, &bulk_force, &internal_force, &inverse_mass, &external_force})
+  for (VectorType *vector : {&x,
+                             &u,
+                             &velocity,
+                             &bulk_force,
+                             &cohesive_force,
+                             &internal_force,
+                             &inverse_mass,
+                             &external_force})
     dg.initialize_vector(*vector);
   dg.initialize_vector(u_ghosted, true);
-  ghost_import =
-      std::make_unique<Epetra_Import>(u_ghosted.trilinos_vector().Map(), u.trilinos_vector().Map());
-  // Writable ghost entries: cohesive faces on a partition boundary add into the neighbour's dofs.
-  cohesive_force.reinit(
-      dg.locally_owned_dofs(), dg.locally_relevant_dofs(), dg.communicator(), true);
+  const Epetra_BlockMap &relevant = u_ghosted.trilinos_vector().Map();
+  ghost_import = std::make_unique<Epetra_Import>(relevant, u.trilinos_vector().Map());
+  // Cohesive faces on a partition boundary add into the neighbour's dofs: summed there.
+  relevant_force = std::make_unique<Epetra_Vector>(relevant);
+  force_export   = std::make_unique<Epetra_Export>(relevant, u.trilinos_vector().Map());
+  const CohesiveInterface<dim> &interface = dg.interface();
+  face_dof_positions.reserve(interface.n_faces() * interface.dofs_per_face());
+  for (unsigned int face = 0; face < interface.n_faces(); ++face)
+    for (const dealii::types::global_dof_index dof : interface.dofs_of_face(face))
+      {
+        face_dof_positions.push_back(
+            relevant.LID(static_cast<dealii::TrilinosWrappers::types::int_type>(dof)));
+        Assert(face_dof_positions.back() >= 0, dealii::ExcInternalError());
+      }
 
   assemble_lumped_mass(dg, dg.material().density * parameters.mass_scaling, mass);
   for (unsigned int i = 0; i < mass.locally_owned_size(); ++i)
@@ -311,15 +326,24 @@ ExplicitSolver<dim>::evaluate_and_accelerate()
   update_displacement();
 
   CohesiveInterface<dim> &interface = dg.interface();
-  cohesive_force                    = 0.;
-  interface.evaluate([this](const dealii::types::global_dof_index i) { return u_ghosted(i); },
-                     false,
-                     [&](const unsigned int            face,
-                         const dealii::Vector<double> &local_residual,
-                         const dealii::FullMatrix<double> &) {
-                       cohesive_force.add(interface.dofs_of_face(face), local_residual);
-                     });
-  cohesive_force.compress(dealii::VectorOperation::add);
+  const unsigned int      n_fd      = interface.dofs_per_face();
+  const double           *values    = u_ghosted.trilinos_vector()[0];
+  double                 *forces    = relevant_force->Values();
+  relevant_force->PutScalar(0.);
+  interface.evaluate(
+      [&](const unsigned int face, const unsigned int j) {
+        return values[face_dof_positions[face * n_fd + j]];
+      },
+      false,
+      [&](const unsigned int                face,
+          const dealii::Vector<double>     &local_residual,
+          const dealii::FullMatrix<double> &) {
+        const int *positions = &face_dof_positions[face * n_fd];
+        for (unsigned int j = 0; j < n_fd; ++j)
+          forces[positions[j]] += local_residual[j];
+      });
+  cohesive_force = 0.;
+  cohesive_force.trilinos_vector().Export(*relevant_force, *force_export, Add);
   interface.commit();
   internal_force = bulk_force;
   internal_force += cohesive_force;

@@ -15,6 +15,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace ljcz
@@ -99,7 +100,9 @@ public:
 
   /**
    * Evaluate the law at every point with the dof values given by
-   * `value(global index)`, writing trial states. For each face
+   * `value(global index)`, or by `value(face, j)` for the j-th of dofs_of_face(face) (a
+   * caller that keeps the dofs' local positions: no global lookup per dof), writing trial
+   * states. For each face
    * `sink(face, local_residual, local_tangent)` receives its contribution
    * (the tangent only when `with_tangent`), ordered as dofs_of_face(face).
    */
@@ -392,7 +395,10 @@ CohesiveInterface<dim>::evaluate(const DofValue &value, const bool with_tangent,
       const auto                           &dofs = face_dofs[face];
       const CohesiveLaws::CohesiveLaw<dim> &law  = *face_law[face];
       for (unsigned int j = 0; j < n_fd; ++j)
-        local_values[j] = value(dofs[j]);
+        if constexpr (std::is_invocable_v<const DofValue &, unsigned int, unsigned int>)
+          local_values[j] = value(face, j);
+        else
+          local_values[j] = value(dofs[j]);
       local_residual = 0.;
       if (with_tangent)
         local_tangent = 0.;

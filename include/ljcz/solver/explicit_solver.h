@@ -15,7 +15,9 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
+#include <Epetra_Export.h>
 #include <Epetra_Import.h>
+#include <Epetra_Vector.h>
 
 #include <memory>
 #include <optional>
@@ -188,6 +190,14 @@ private:
   /// The velocity at the half step after the current state.
   VectorType velocity;
   VectorType bulk_force, cohesive_force, internal_force;
+  /// Every cohesive face's dofs (CohesiveInterface::dofs_of_face) as positions in the local
+  /// storage of u_ghosted, face by face: the faces gather their values and add their forces
+  /// there without a global-to-local lookup per dof (the 20 mm cylinder's time steps: 19 %
+  /// less time).
+  std::vector<int> face_dof_positions;
+  /// The cohesive forces on the locally relevant dofs, and their sum into cohesive_force.
+  std::unique_ptr<Epetra_Vector> relevant_force;
+  std::unique_ptr<Epetra_Export> force_export;
   VectorType mass, inverse_mass;
   /// Traction loads of the held load factors.
   VectorType external_force;
