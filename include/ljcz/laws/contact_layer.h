@@ -370,7 +370,7 @@ ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
     trial.contact_pressure = pressure;
   Tensor<1, dim> trial_stress = stick_stiffness * (slip - old.friction_slip);
   trial_stress[0]             = 0.;
-  const double norm           = trial_stress.norm();
+  const double norm           = dim == 2 ? std::abs(trial_stress[dim - 1]) : trial_stress.norm();
   if (bound > 0. && !choice(Kink::sliding, !(norm <= bound)))
     {
       response.traction += trial_stress;
@@ -391,20 +391,28 @@ ContactLayer<Law>::add_friction(const Tensor<1, dim>  &jump,
     }
   else if (bound > 0.)
     {
-      const Tensor<1, dim> direction = trial_stress / norm;
-      const double         ratio     = bound * stick_stiffness / norm;
+      // In 2D the direction is a sign and the projection bound k / |t| (I - d d) vanishes:
+      // no division.
+      Tensor<1, dim> direction;
+      if constexpr (dim == 2)
+        direction[1] = std::copysign(1., trial_stress[1]);
+      else
+        direction = trial_stress / norm;
       // d bound / d jump = -friction d T_n / d jump, before friction adds to the tangent
       // (0 with the last step's pressure).
       const Tensor<1, dim> normal_row = response.tangent[0];
       response.traction += bound * direction;
-      for (unsigned int i = 1; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          {
-            if constexpr (!lagged)
-              response.tangent[i][j] -= friction * normal_row[j] * direction[i];
-            if (j > 0)
+      if constexpr (!lagged)
+        for (unsigned int i = 1; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            response.tangent[i][j] -= friction * normal_row[j] * direction[i];
+      if constexpr (dim > 2)
+        {
+          const double ratio = bound * stick_stiffness / norm;
+          for (unsigned int i = 1; i < dim; ++i)
+            for (unsigned int j = 1; j < dim; ++j)
               response.tangent[i][j] += ratio * ((i == j ? 1. : 0.) - direction[i] * direction[j]);
-          }
+        }
       trial.friction_slip = slip - (bound / stick_stiffness) * direction;
       trial.dissipation_friction += bound * (norm - bound) / stick_stiffness;
       response.stored_energy += 0.5 * bound * bound / stick_stiffness;

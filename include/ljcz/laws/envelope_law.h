@@ -301,7 +301,9 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
   const double   dn   = jump[0];
   Tensor<1, dim> slip = jump;
   slip[0]             = 0.;
-  const double s      = slip.norm();
+  // In 2D the slip has one component: its magnitude without the square root (on the
+  // critical path of a closed point, law throughput benchmark).
+  const double s = dim == 2 ? std::abs(jump[dim - 1]) : slip.norm();
 
   const double kappa_n = old[largest_opening], kappa_s = old[largest_slip];
 
@@ -367,16 +369,22 @@ EnvelopeLaw<dim, Envelope>::intact_response(const Tensor<1, dim>    &jump,
   else
     shear_part = shear_dissipation(trial[largest_slip]);
   response.stored_energy += sliding.energy;
-  // T_s = secant * slip; along the slip direction the stiffness is the branch's own.
+  // T_s = secant * slip; along the slip direction the stiffness is the branch's own, across it
+  // the secant (in 2D there is only the slip direction, or at s = 0 the secant: no division
+  // by s^2).
   for (unsigned int i = 1; i < dim; ++i)
+    response.traction[i] = secant * slip[i];
+  if constexpr (dim == 2)
+    response.tangent[1][1] += s > 0. ? sliding.stiffness : secant;
+  else
     {
-      response.traction[i] = secant * slip[i];
-      response.tangent[i][i] += secant;
+      for (unsigned int i = 1; i < dim; ++i)
+        response.tangent[i][i] += secant;
+      if (s > 0.)
+        for (unsigned int i = 1; i < dim; ++i)
+          for (unsigned int j = 1; j < dim; ++j)
+            response.tangent[i][j] += (sliding.stiffness - secant) * slip[i] * slip[j] / (s * s);
     }
-  if (s > 0.)
-    for (unsigned int i = 1; i < dim; ++i)
-      for (unsigned int j = 1; j < dim; ++j)
-        response.tangent[i][j] += (sliding.stiffness - secant) * slip[i] * slip[j] / (s * s);
 
   // Zero before the peak without the division (the divider bounds the throughput of the
   // simpler laws); past it the same quotient, so the damage is bit for bit as computed in full.
