@@ -8,17 +8,15 @@
 For each element size (meshes/ucs_cylinder.geo meshed by gmsh): cells, dofs, cohesive
 faces, peak axial stress and its error against the experiment (40.03 MPa) and the paper's
 CDEM run (39.2 MPa), the strain at the peak (per mille of the 160 mm height) against 4.05
-and 4.30, the effective Young's modulus (the secant stress / strain of the first step,
-where every face is still on its elastic start) beside the cells' E, steps, Newton
+and 4.30, the effective Young's modulus (summary.json's: the chord modulus, the least-squares
+slope of stress on strain between 10 % and 40 % of the peak) beside the cells' E, steps, Newton
 iterations, the wall time of the process and where it went (summary.json's TimerOutput
 sections). The run stops at --strain (the platen's travel over the height) or when the
 stress has fallen to --stop of the peak.
 
 --explicit VELOCITY: the explicit solver (Solver/Type = explicit, undamped, the platen
 driven at VELOCITY m/s) instead of the implicit one: no Newton iterations or
-factorisations, and the effective modulus is the chord modulus (the least-squares slope of
-stress on strain between 10 % and 40 % of the peak), since the first rows of an explicit run
-are in its velocity ramp. Its files are named ..._explicit.
+factorisations. Its files are named ..._explicit.
 
 --calibrate: the Shear strength (the one calibrated input, prm/ucs.prm) on the 8 mm mesh
 by the secant method on the peak stress, to the experiment's 40.03 MPa within 0.5 %, from
@@ -89,16 +87,8 @@ def run(size, args, directory, shear_strength=None):
     direct = re.search(r"Sparse system: (\d+) factorisations, (\S+) s; cohesive faces (\S+) s", stdout)
     factorisations, factorisation_seconds, face_seconds = (
         (int(direct.group(1)), float(direct.group(2)), float(direct.group(3))) if direct else (0, 0., 0.))
-    if args.explicit:
-        chord = [i for i in range(k) if 0.1 * peak <= stress[i] <= 0.4 * peak]
-        mean = lambda values: sum(values) / len(values)
-        e_mean, s_mean = mean([strain[i] for i in chord]), mean([stress[i] for i in chord])
-        E_eff = (sum((strain[i] - e_mean) * (stress[i] - s_mean) for i in chord)
-                 / sum((strain[i] - e_mean) ** 2 for i in chord))
-    else:
-        first = next(i for i in range(len(rows)) if strain[i] > 0.)
-        E_eff = stress[first] / strain[first]
     figures = summary.get("figures", {})
+    E_eff = figures.get("effective_youngs_modulus", {}).get("value", float("nan"))
     plane = figures.get("fracture_plane_angle", {}).get("value", float("nan"))
     thickness = figures.get("fracture_plane_thickness", {}).get("value", float("nan"))
     result = dict(size=size, cells=summary["n_cells"], dofs=summary["n_dofs"],

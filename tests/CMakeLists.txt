@@ -91,6 +91,8 @@ set_tests_properties(plot_without_matplotlib PROPERTIES LABELS "output;plot")
 ljcz_add_run_test(scene_mode_I_explicit "scene;explicit" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 ljcz_add_run_test(mpi_equals_serial_explicit "mpi;explicit" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 set_tests_properties(mpi_equals_serial_explicit PROPERTIES PROCESSORS 2)
+# The UCS cylinder's full curve (issue 12) on the 20 mm mesh.
+ljcz_add_run_test(scene_ucs_explicit "scene;mesh;explicit" ${CMAKE_SOURCE_DIR})
 
 # The repository stands on its own (issue 15): every path and document section a file cites
 # exists in it, and doc/parameters.md is what --print-parameters prints today.

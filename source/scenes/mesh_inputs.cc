@@ -241,8 +241,9 @@ MeshInputs::declare_parameters(ParameterHandler &prm)
                     Patterns::Double(0.),
                     "The length the displacement of the loaded stage is measured over, for "
                     "strain_at_peak (displacement_at_peak / length) and "
-                    "effective_youngs_modulus (stress / strain of the first step, where every "
-                    "face is still on its elastic start) [m]; 0 = no strains; range >= 0.");
+                    "effective_youngs_modulus (the chord modulus: least-squares slope of stress "
+                    "on strain over the steps before the peak between 10 % and 40 % of it) [m]; "
+                    "0 = no strains; range >= 0.");
   prm.declare_entry("Loading axis",
                     "",
                     Patterns::List(Patterns::Double(), 0, 3),

@@ -6,26 +6,96 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <optional>
+#include <string>
 #include <tuple>
+#include <vector>
 
 namespace ljcz::Scenes
 {
 namespace
 {
 /// What the scene keeps of the states it passes: the process zone at the peak, where the
-/// first point passed its peak traction, and the first step that moved the load (the
-/// elastic start, for the effective Young's modulus).
+/// first point passed its peak traction, and the force and displacement of every recorded
+/// step (for the effective Young's modulus).
 template <int dim> struct CrackRecord
 {
-  double             process_zone_at_peak = 0.;
-  bool               started              = false;
-  dealii::Point<dim> start;
-  double             first_force = 0., first_displacement = 0.;
+  double                             process_zone_at_peak = 0.;
+  bool                               started              = false;
+  dealii::Point<dim>                 start;
+  std::vector<std::array<double, 2>> curve;
+
+  /// For checkpoints: the fixed part, then the curve.
+  std::string
+  save() const
+  {
+    std::string bytes(reinterpret_cast<const char *>(&process_zone_at_peak), sizeof(double));
+    bytes += std::string(reinterpret_cast<const char *>(&started), sizeof(bool));
+    bytes += std::string(reinterpret_cast<const char *>(&start), sizeof(start));
+    bytes +=
+        std::string(reinterpret_cast<const char *>(curve.data()), curve.size() * sizeof(curve[0]));
+    return bytes;
+  }
+
+  void
+  load(const std::string &bytes)
+  {
+    constexpr std::size_t fixed = sizeof(double) + sizeof(bool) + sizeof(start);
+    AssertThrow(bytes.size() >= fixed && (bytes.size() - fixed) % sizeof(curve[0]) == 0,
+                dealii::ExcMessage("a checkpoint has the crack record of another scene"));
+    std::memcpy(&process_zone_at_peak, bytes.data(), sizeof(double));
+    std::memcpy(&started, bytes.data() + sizeof(double), sizeof(bool));
+    std::memcpy(
+        static_cast<void *>(&start), bytes.data() + sizeof(double) + sizeof(bool), sizeof(start));
+    curve.resize((bytes.size() - fixed) / sizeof(curve[0]));
+    std::memcpy(
+        static_cast<void *>(curve.data()), bytes.data() + fixed, curve.size() * sizeof(curve[0]));
+  }
 };
+
+/**
+ * The chord modulus of a recorded curve (force, displacement per step): the least-squares
+ * slope of stress |F| / area on strain |u| / gauge over the steps before the peak stress
+ * whose stress is 10 % to 40 % of it. Not the first step's secant: an explicit run's first
+ * steps are its velocity ramp, and faces that close stiffen the start (contact), so the
+ * secant of one step depends on where it is taken. NaN with fewer than two such steps.
+ */
+double
+chord_modulus(const std::vector<std::array<double, 2>> &curve,
+              const double                              area,
+              const double                              gauge)
+{
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < curve.size(); ++i)
+    if (std::abs(curve[i][0]) > std::abs(curve[peak][0]))
+      peak = i;
+  const double        top = curve.empty() ? 0. : std::abs(curve[peak][0]);
+  std::vector<double> stress, strain;
+  for (std::size_t i = 0; i < peak; ++i)
+    if (std::abs(curve[i][0]) >= 0.1 * top && std::abs(curve[i][0]) <= 0.4 * top)
+      {
+        stress.push_back(std::abs(curve[i][0]) / area);
+        strain.push_back(std::abs(curve[i][1]) / gauge);
+      }
+  if (stress.size() < 2)
+    return std::numeric_limits<double>::quiet_NaN();
+  const double n             = stress.size();
+  const double mean_stress   = std::accumulate(stress.begin(), stress.end(), 0.) / n;
+  const double mean_strain   = std::accumulate(strain.begin(), strain.end(), 0.) / n;
+  double       covariance    = 0.;
+  double       strain_spread = 0.;
+  for (std::size_t i = 0; i < stress.size(); ++i)
+    {
+      covariance += (strain[i] - mean_strain) * (stress[i] - mean_stress);
+      strain_spread += (strain[i] - mean_strain) * (strain[i] - mean_strain);
+    }
+  return strain_spread > 0. ? covariance / strain_spread : std::numeric_limits<double>::quiet_NaN();
+}
 
 /**
  * The fracture process zone (doc/meshes.md): the cohesive points past their peak traction
@@ -123,28 +193,17 @@ MeshScene::run_in(Simulation<dim> &runner, const MeshModel<dim> &mesh)
 
   ModelDescription<dim> description = mesh.description();
   auto                  record      = std::make_shared<CrackRecord<dim>>();
-  description.after_step            = [&dg, record](const bool   new_peak,
-                                           const double force,
-                                           const double displacement) {
-    const CohesiveInterface<dim> &interface = dg.interface();
-    if (record->first_displacement == 0.)
-      {
-        record->first_force        = force;
-        record->first_displacement = displacement;
-      }
-    if (new_peak)
-      record->process_zone_at_peak = process_zone_size(interface, dg.communicator());
-    if (!record->started)
-      record->started = most_damaged_point(interface, dg.communicator(), record->start);
-  };
-  description.save_after_step = [record]() {
-    return std::string(reinterpret_cast<const char *>(record.get()), sizeof(*record));
-  };
-  description.load_after_step = [record](const std::string &bytes) {
-    AssertThrow(bytes.size() == sizeof(*record),
-                dealii::ExcMessage("a checkpoint has the crack record of another scene"));
-    std::memcpy(static_cast<void *>(record.get()), bytes.data(), sizeof(*record));
-  };
+  description.after_step =
+      [&dg, record](const bool new_peak, const double force, const double displacement) {
+        const CohesiveInterface<dim> &interface = dg.interface();
+        record->curve.push_back({{force, displacement}});
+        if (new_peak)
+          record->process_zone_at_peak = process_zone_size(interface, dg.communicator());
+        if (!record->started)
+          record->started = most_damaged_point(interface, dg.communicator(), record->start);
+      };
+  description.save_after_step = [record]() { return record->save(); };
+  description.load_after_step = [record](const std::string &bytes) { record->load(bytes); };
 
   const auto figures = [this, record](const RunResults<dim> &results, JsonObject &json) {
     std::vector<std::tuple<std::string, double, std::string>> values = {
@@ -154,14 +213,13 @@ MeshScene::run_in(Simulation<dim> &runner, const MeshModel<dim> &mesh)
     if (specimen.loaded_area > 0.)
       values.emplace_back("peak_stress", results.peak_force / specimen.loaded_area, "Pa");
     if (specimen.gauge_length > 0.)
-      values.emplace_back("strain_at_peak",
-                          std::abs(results.displacement_at_peak) / specimen.gauge_length,
-                          "-");
-    if (specimen.loaded_area > 0. && specimen.gauge_length > 0. && record->first_displacement != 0.)
-      values.emplace_back("effective_youngs_modulus",
-                          std::abs(record->first_force / specimen.loaded_area /
-                                   (record->first_displacement / specimen.gauge_length)),
-                          "Pa");
+      values.emplace_back(
+          "strain_at_peak", std::abs(results.displacement_at_peak) / specimen.gauge_length, "-");
+    if (specimen.loaded_area > 0. && specimen.gauge_length > 0.)
+      if (const double modulus =
+              chord_modulus(record->curve, specimen.loaded_area, specimen.gauge_length);
+          std::isfinite(modulus))
+        values.emplace_back("effective_youngs_modulus", modulus, "Pa");
     std::optional<FracturePlane> plane;
     if (!specimen.loading_axis.empty())
       {

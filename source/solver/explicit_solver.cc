@@ -335,8 +335,8 @@ ExplicitSolver<dim>::evaluate_and_accelerate()
         return values[face_dof_positions[face * n_fd + j]];
       },
       false,
-      [&](const unsigned int                face,
-          const dealii::Vector<double>     &local_residual,
+      [&](const unsigned int            face,
+          const dealii::Vector<double> &local_residual,
           const dealii::FullMatrix<double> &) {
         const int *positions = &face_dof_positions[face * n_fd];
         for (unsigned int j = 0; j < n_fd; ++j)
@@ -463,11 +463,13 @@ ExplicitSolver<dim>::record(const LoadStage &stage)
        << scientific(kinetic * thickness, 2) << " J";
   pcout << line.str() << std::endl;
 
+  // The scene sees the recorded rows as the quasi-static solver's steps; the peak of the
+  // time steps between two rows is noted, but the row nearest it stands for it.
+  const bool at_peak = std::abs(figures.force) >= stage_peak.force;
+  if (dg.description().after_step)
+    dg.description().after_step(at_peak, figures.force, figures.displacement);
   ++n_rows;
-  if (const auto frame = frames.frame_after({n_rows,
-                                             figures.force,
-                                             figures.crack_ratio,
-                                             std::abs(figures.force) >= stage_peak.force}))
+  if (const auto frame = frames.frame_after({n_rows, figures.force, figures.crack_ratio, at_peak}))
     write_frame(*frame);
 }
 
@@ -533,6 +535,8 @@ ExplicitSolver<dim>::serialize(Archive &archive)
   CohesiveInterface<dim> &points = dg.interface();
 
   archive &frames &fields &points &history;
+
+  archive_scene_state(archive, dg.description());
 }
 
 template <int dim>

@@ -67,12 +67,7 @@ QuasiStaticSolver<dim, VectorType>::serialize(Archive &archive)
 
   archive &control &ledger &newton &frames &fields &points &history;
 
-  std::string scene_state;
-  if (!Archive::loading && dg.description().save_after_step)
-    scene_state = dg.description().save_after_step();
-  archive &scene_state;
-  if (Archive::loading && dg.description().load_after_step)
-    dg.description().load_after_step(scene_state);
+  archive_scene_state(archive, dg.description());
 }
 
 template <int dim, class VectorType>

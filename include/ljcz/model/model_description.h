@@ -96,9 +96,23 @@ template <int dim> struct ModelDescription
   /// columns): a scene keeps what it needs of the states it passes.
   std::function<void(bool new_peak, double force, double displacement)> after_step;
   /// What after_step keeps, as bytes and back, for checkpoints (unset: nothing).
-  std::function<std::string()>                   save_after_step;
+  std::function<std::string()>                  save_after_step;
   std::function<void(const std::string &bytes)> load_after_step;
 };
+
+/// A scene's after_step state through a solver's checkpoint archive (binary_archive.h),
+/// written or read back as the archive goes.
+template <class Archive, int dim>
+void
+archive_scene_state(Archive &archive, const ModelDescription<dim> &description)
+{
+  std::string state;
+  if (!Archive::loading && description.save_after_step)
+    state = description.save_after_step();
+  archive &state;
+  if (Archive::loading && description.load_after_step)
+    description.load_after_step(state);
+}
 } // namespace ljcz
 
 #endif
