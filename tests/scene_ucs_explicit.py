@@ -14,7 +14,7 @@ force fraction):
   damping work, within TOLERANCE (scene_mode_I_explicit.py's: the central-difference scheme
   with the step at 0.9 of its critical value; measured 1.4e-3);
 - quasi-static up to the peak: the kinetic energy at the peak row below 1 % of the work
-  (measured 0.25 %; a platen too fast for the cylinder would carry its inertia into the
+  (measured 0.07 %; a platen too fast for the cylinder would carry its inertia into the
   peak);
 - the peak stress within 5 % of REFERENCE_PEAK, committed from a run of this mesh at this
   velocity (recomputed when the law or the inputs change on purpose, as scene_ucs.py's);
