@@ -136,8 +136,10 @@ def main():
     ratio.plot([1e3 * e for e in strain], crack, "r-", label="crack ratio")
     ratio.set_ylabel("crack ratio (broken area / interface area)", color="r")
     ratio.set_ylim(0., 1.)
-    curve.set_title("element size %g mm, %d %s steps" % (1e3 * args.size, summary["steps"],
-                                                          summary.get("solver", "implicit")),
+    # A finished run given by --output was not meshed at --size: its cells say what it is.
+    mesh = ("element size %g mm" % (1e3 * args.size) if not args.output
+            else "%d cells" % summary["n_cells"])
+    curve.set_title("%s, %d %s steps" % (mesh, summary["steps"], summary.get("solver", "implicit")),
                     fontsize=9)
     b.save_plot(plt, figure, args.png)
 
