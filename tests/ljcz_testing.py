@@ -330,6 +330,20 @@ def column(header, rows, name):
     return [row[index] for row in rows]
 
 
+def chord_modulus(stress, strain):
+    """The chord modulus of a loading curve: the least-squares slope of stress on strain over
+    the rows before the peak stress at 10-40 % of it; and how many rows that is (None for the
+    slope with fewer than two)."""
+    k = max(range(len(stress)), key=lambda i: stress[i])
+    chord = [i for i in range(k) if 0.1 * stress[k] <= stress[i] <= 0.4 * stress[k]]
+    if len(chord) < 2:
+        return None, len(chord)
+    e_mean = sum(strain[i] for i in chord) / len(chord)
+    s_mean = sum(stress[i] for i in chord) / len(chord)
+    return (sum((strain[i] - e_mean) * (stress[i] - s_mean) for i in chord)
+            / sum((strain[i] - e_mean) ** 2 for i in chord)), len(chord)
+
+
 def external_work(header, rows, pairs):
     """The work of the loads: trapezoidal sum of force d(displacement) over the rows, for
     each (displacement column, force column) pair."""

@@ -103,16 +103,11 @@ def serial(checks, ljcz, root, directory):
     # The effective modulus is the chord modulus: the least-squares slope of stress on strain
     # over the rows before the peak at 10-40 % of it.
     figures = summary["figures"]
-    stress = [abs(f) / AREA for f in force]
-    strains = [abs(u) / HEIGHT for u in t.column(header, rows, "platen_displacement")]
-    chord = [i for i in range(k) if 0.1 * stress[k] <= stress[i] <= 0.4 * stress[k]]
-    checks.check(len(chord) >= 2, "%d rows at 10-40 %% of the peak" % len(chord))
-    e_mean = sum(strains[i] for i in chord) / max(len(chord), 1)
-    s_mean = sum(stress[i] for i in chord) / max(len(chord), 1)
-    chord_modulus = (sum((strains[i] - e_mean) * (stress[i] - s_mean) for i in chord)
-                     / max(sum((strains[i] - e_mean) ** 2 for i in chord), 1e-300))
+    modulus, n_chord = t.chord_modulus([abs(f) / AREA for f in force],
+                                       [abs(u) / HEIGHT for u in t.column(header, rows, "platen_displacement")])
+    checks.check(modulus is not None, "%d rows at 10-40 %% of the peak" % n_chord)
     for name, expected in (("peak_stress", abs(force[k]) / AREA), ("strain_at_peak", abs(strain)),
-                           ("effective_youngs_modulus", chord_modulus)):
+                           ("effective_youngs_modulus", modulus or float("nan"))):
         value = figures[name]["value"]
         checks.check(abs(value / expected - 1.) <= 1e-9, "summary.json %s %.9g, from history.csv %.9g"
                      % (name, value, expected))

@@ -88,13 +88,8 @@ def main():
         checks.check(row_peak <= peak * (1. + 1e-12) and peak <= bound,
                      "summary.json peak_stress %.6g Pa, between the largest row's %.6g Pa and the "
                      "most E allows between rows, %.6g Pa" % (peak, row_peak, bound))
-        stress = [f / AREA for f in force]
-        chord = [i for i in range(k) if 0.1 * stress[k] <= stress[i] <= 0.4 * stress[k]]
-        if checks.check(len(chord) >= 2, "%d rows at 10-40 %% of the peak" % len(chord)):
-            e_mean = sum(strain[i] for i in chord) / len(chord)
-            s_mean = sum(stress[i] for i in chord) / len(chord)
-            modulus = (sum((strain[i] - e_mean) * (stress[i] - s_mean) for i in chord)
-                       / sum((strain[i] - e_mean) ** 2 for i in chord))
+        modulus, n_chord = t.chord_modulus([f / AREA for f in force], strain)
+        if checks.check(modulus is not None, "%d rows at 10-40 %% of the peak" % n_chord):
             value = figures.get("effective_youngs_modulus", {}).get("value", float("nan"))
             checks.check(abs(value / modulus - 1.) <= 1e-9,
                          "summary.json effective_youngs_modulus %.9g Pa, the chord modulus of the rows %.9g Pa"
