@@ -43,6 +43,14 @@ EXPERIMENT = (40.03e6, 4.05e-3)
 PAPER = (39.2e6, 4.30e-3)
 
 
+def explicit_settings(velocity, extra=""):
+    """prm/ucs_explicit.prm's solver settings (undamped, a history row every 500 time
+    steps) with the platen at `velocity` m/s, and `extra` entries of subsection Explicit."""
+    return ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
+            "  set Loading velocity = %g\n  set Damping = none\n  set History interval = 500\n%s"
+            " end\nend\n" % (velocity, extra))
+
+
 def prm(size, strain, stop, max_steps, strategy, shear_strength=None, velocity=None):
     text = open(os.path.join(b.ROOT, "prm", "ucs.prm")).read()
     text += "\nsubsection Mesh\n set File = %s\n set Element size = %g\nend\n" % (
@@ -56,9 +64,7 @@ def prm(size, strain, stop, max_steps, strategy, shear_strength=None, velocity=N
         text += ("subsection Cohesive law\n subsection Lennard-Jones\n  set Shear strength = %g\n"
                  " end\nend\n" % shear_strength)
     if velocity is not None:
-        text += ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
-                 "  set Loading velocity = %g\n  set Damping = none\n  set History interval = 500\n"
-                 " end\nend\n" % velocity)
+        text += explicit_settings(velocity)
     return text
 
 
@@ -81,9 +87,9 @@ def run(size, args, directory, shear_strength=None):
     stress = [f / AREA for f in column("platen_force")]
     strain = [u / HEIGHT for u in column("platen_displacement")]
     k = max(range(len(rows)), key=lambda i: stress[i])
-    # The explicit solver notes its peak at every time step, between the history rows.
-    peak = summary["peak_force"] / AREA if args.explicit else stress[k]
-    strain_at_peak = abs(summary["displacement_at_peak"]) / HEIGHT if args.explicit else strain[k]
+    # summary.json's: the explicit solver notes its peak at every time step, between the rows.
+    peak = summary["peak_force"] / AREA
+    strain_at_peak = abs(summary["displacement_at_peak"]) / HEIGHT
     direct = re.search(r"Sparse system: (\d+) factorisations, (\S+) s; cohesive faces (\S+) s", stdout)
     factorisations, factorisation_seconds, face_seconds = (
         (int(direct.group(1)), float(direct.group(2)), float(direct.group(3))) if direct else (0, 0., 0.))

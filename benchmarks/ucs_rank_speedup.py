@@ -30,6 +30,7 @@ import re
 import tempfile
 
 import bench_tools as b
+from ucs_mesh_study import explicit_settings
 
 CONFIGURATIONS = (("1 rank, 1 thread", 1, "1"), ("1 rank, 2 threads", 1, "2"),
                   ("2 ranks, 1 thread each", 2, "1"))
@@ -42,9 +43,7 @@ def prm(size, steps, velocity):
     if velocity is None:
         text += "subsection Path following\n set Maximum steps = %d\nend\n" % steps
     else:
-        text += ("subsection Solver\n set Type = explicit\n subsection Explicit\n"
-                 "  set Loading velocity = %g\n  set Damping = none\n  set Maximum time steps = %d\n"
-                 " end\nend\n" % (velocity, steps))
+        text += explicit_settings(velocity, "  set Maximum time steps = %d\n" % steps)
     return text
 
 
@@ -100,8 +99,8 @@ def main():
         below = [0.] * len(rows)
         for section in sections:
             axis.bar(labels, [r[section] for r in rows], bottom=below, label=section.replace("_", " "))
-            below = [b_ + r[section] for b_, r in zip(below, rows)]
-        axis.bar(labels, [r["run"] - b_ for b_, r in zip(below, rows)], bottom=below, label="other")
+            below = [base + r[section] for base, r in zip(below, rows)]
+        axis.bar(labels, [r["run"] - base for base, r in zip(below, rows)], bottom=below, label="other")
         axis.set_ylabel("wall time of the run [s]")
         axis.set_title("UCS cylinder, %g mm, first %d %ssteps (%d dofs)"
                        % (args.size * 1e3, args.steps, "time " if args.explicit else "",

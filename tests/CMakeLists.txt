@@ -73,7 +73,7 @@ ljcz_add_run_test(field_series "output" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 ljcz_add_run_test(field_compression "output" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 file(GLOB LJCZ_SHIPPED_PRM CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm)
 # prm/ucs.prm and ucs_explicit.prm as shipped are the 8 mm cylinder, minutes to hours on two
-# cores (doc/ucs.md): tests/scene_ucs.py runs them on the 20 mm mesh instead.
+# cores (doc/ucs.md): tests/scene_ucs.py and scene_ucs_explicit.py run them on the 20 mm mesh.
 list(FILTER LJCZ_SHIPPED_PRM EXCLUDE REGEX "/ucs(_explicit)?\\.prm$")
 foreach(prm ${LJCZ_SHIPPED_PRM})
   get_filename_component(name ${prm} NAME_WE)

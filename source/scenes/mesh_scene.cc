@@ -1,3 +1,4 @@
+#include <ljcz/base/binary_archive.h>
 #include <ljcz/base/parameter_checks.h>
 #include <ljcz/mesh/gmsh_file.h>
 #include <ljcz/mesh/mesh_source.h>
@@ -8,7 +9,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -30,31 +30,29 @@ template <int dim> struct CrackRecord
   dealii::Point<dim>                 start;
   std::vector<std::array<double, 2>> curve;
 
-  /// For checkpoints: the fixed part, then the curve.
+  /// Its members, for checkpoints (binary_archive.h).
+  template <class Archive>
+  void
+  serialize(Archive &archive)
+  {
+    archive &process_zone_at_peak &started &start &curve;
+  }
+
   std::string
   save() const
   {
-    std::string bytes(reinterpret_cast<const char *>(&process_zone_at_peak), sizeof(double));
-    bytes += std::string(reinterpret_cast<const char *>(&started), sizeof(bool));
-    bytes += std::string(reinterpret_cast<const char *>(&start), sizeof(start));
-    bytes +=
-        std::string(reinterpret_cast<const char *>(curve.data()), curve.size() * sizeof(curve[0]));
-    return bytes;
+    BinaryWriter writer;
+    writer &*this;
+    return writer.bytes();
   }
 
   void
   load(const std::string &bytes)
   {
-    constexpr std::size_t fixed = sizeof(double) + sizeof(bool) + sizeof(start);
-    AssertThrow(bytes.size() >= fixed && (bytes.size() - fixed) % sizeof(curve[0]) == 0,
+    BinaryReader reader(bytes);
+    reader &*this;
+    AssertThrow(reader.at_end(),
                 dealii::ExcMessage("a checkpoint has the crack record of another scene"));
-    std::memcpy(&process_zone_at_peak, bytes.data(), sizeof(double));
-    std::memcpy(&started, bytes.data() + sizeof(double), sizeof(bool));
-    std::memcpy(
-        static_cast<void *>(&start), bytes.data() + sizeof(double) + sizeof(bool), sizeof(start));
-    curve.resize((bytes.size() - fixed) / sizeof(curve[0]));
-    std::memcpy(
-        static_cast<void *>(curve.data()), bytes.data() + fixed, curve.size() * sizeof(curve[0]));
   }
 };
 
