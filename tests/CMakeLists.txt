@@ -41,6 +41,11 @@ add_test(NAME checkpoint_restart_mpi
 set_tests_properties(checkpoint_restart_mpi PROPERTIES LABELS "checkpoint;mpi;explicit" PROCESSORS 2)
 ljcz_add_run_test(scene_snapback "scene;path-following"
                   ${CMAKE_SOURCE_DIR}/prm/mode_I_snapback.prm)
+# Displacement control through the same snap-back with Path following/Viscous stabilisation,
+# on one and two ranks.
+ljcz_add_run_test(stabilised_snapback "solver;path-following;mpi"
+                  ${CMAKE_SOURCE_DIR}/prm/mode_I_snapback.prm)
+set_tests_properties(stabilised_snapback PROPERTIES PROCESSORS 2)
 ljcz_add_run_test(stability_battery "stability" ${CMAKE_CURRENT_BINARY_DIR}/stability_battery.md)
 ljcz_add_run_test(free_specimen "stability" ${CMAKE_SOURCE_DIR})
 ljcz_add_run_test(held_branches "solver;friction" ${CMAKE_SOURCE_DIR})
@@ -72,9 +77,10 @@ ljcz_add_run_test(command_line "unit;output" ${CMAKE_SOURCE_DIR}/prm)
 ljcz_add_run_test(field_series "output" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 ljcz_add_run_test(field_compression "output" ${CMAKE_SOURCE_DIR}/prm/mode_I.prm)
 file(GLOB LJCZ_SHIPPED_PRM CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/prm/*.prm)
-# prm/ucs.prm and ucs_explicit.prm as shipped are the 8 mm cylinder, minutes to hours on two
-# cores (doc/ucs.md): tests/scene_ucs.py and scene_ucs_explicit.py run them on the 20 mm mesh.
-list(FILTER LJCZ_SHIPPED_PRM EXCLUDE REGEX "/ucs(_explicit)?\\.prm$")
+# prm/ucs.prm, ucs_explicit.prm and ucs_stabilised.prm as shipped are the 8 mm cylinder,
+# minutes to hours on two cores (doc/ucs.md): tests/scene_ucs.py and scene_ucs_explicit.py run
+# the first two on the 20 mm mesh, tests/stabilised_snapback.py the stabilisation on a bar.
+list(FILTER LJCZ_SHIPPED_PRM EXCLUDE REGEX "/ucs(_explicit|_stabilised)?\\.prm$")
 foreach(prm ${LJCZ_SHIPPED_PRM})
   get_filename_component(name ${prm} NAME_WE)
   add_test(NAME plot_${name}

@@ -134,6 +134,9 @@ def contains_value(line, value):
     return any(float(token) == number for token in NUMBER.findall(line))
 
 
+STABILISED = "subsection Path following\n set Viscous stabilisation = 10\n set Control = displacement\nend\n"
+
+
 def main():
     if len(sys.argv) != 3:
         print(__doc__)
@@ -231,6 +234,19 @@ def main():
         ("local damping coefficient 1",
          dict(mode_I={}, extra="subsection Solver\n set Type = explicit\n subsection Explicit\n"
               "  set Damping coefficient = 1\n end\nend"), ["Damping coefficient"], "1"),
+        # Viscous stabilisation: displacement steps of the sparse system, with a mass.
+        ("stabilisation under arc-length control",
+         dict(mode_I={}, extra="subsection Path following\n set Viscous stabilisation = 10\n"
+              " set Control = automatic\nend"), ["Viscous stabilisation", "Control"], "10"),
+        ("stabilisation with the condensed strategy",
+         dict(mode_I={}, extra=STABILISED + "subsection Linear solver\n set Strategy = condensed\nend"),
+         ["Linear solver/Strategy", "Viscous stabilisation"], "condensed"),
+        ("stabilisation without density",
+         dict(mode_I={}, extra=STABILISED + "subsection Elastic material\n set Density = 0\nend"),
+         ["Density", "Viscous stabilisation"], "0"),
+        ("stabilisation with the explicit solver",
+         dict(mode_I={}, extra=STABILISED + "subsection Solver\n set Type = explicit\nend"),
+         ["Viscous stabilisation", "explicit"], "10"),
         ("loading velocity 0",
          dict(mode_I={}, extra="subsection Solver\n set Type = explicit\n subsection Explicit\n"
               "  set Loading velocity = 0\n end\nend"), ["Loading velocity"], "0"),

@@ -61,7 +61,8 @@ QuasiStaticSolver<dim, VectorType>::serialize(Archive &archive)
     }
 
   archive &stages_started &stage_start_load &loads &figures &stage_peak &last_slope &last_imbalance
-      &step_release &travelled &n_steps &n_iterations &stop_message &change_increment;
+      &step_release &travelled &n_steps &n_iterations &stop_message &change_increment
+          &committed_dashpot_rate;
 
   CohesiveInterface<dim> &points = dg.interface();
 
@@ -99,6 +100,8 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage    &stage,
                                                 const NewtonResult &result,
                                                 const bool          displacement_step)
 {
+  figures.dissipation_stabilisation += dashpot_work();
+  committed_dashpot_rate            = dashpot_rate;
   CohesiveInterface<dim> &interface = dg.interface();
   interface.commit();
   const unsigned int k = stage.load;
@@ -166,6 +169,8 @@ QuasiStaticSolver<dim, VectorType>::record_step(const LoadStage    &stage,
   for (unsigned int m = 0; m < measure_gradients.size(); ++m)
     row.measures.push_back(MeasureConstraint<dim, VectorType>::measure(
         measure_gradients[m], measure_load_weights[m], x, loads));
+  if (dashpot_mass.size() > 0)
+    row.extras = {figures.dissipation_stabilisation};
   history.record(row);
 
   if (dg.description().after_step)
@@ -206,6 +211,9 @@ QuasiStaticSolver<dim, VectorType>::summary(const std::string &scene, const bool
                                 stage_peak,
                                 balance);
 
+  if (dashpot_mass.size() > 0)
+    json.add("viscous_stabilisation", stepping.viscous_stabilisation)
+        .add("dissipation_stabilisation", figures.dissipation_stabilisation);
   json.add("timings", timings(timers));
   return json;
 }

@@ -167,8 +167,9 @@ QuasiStaticSolver<dim, VectorType>::step_energies() const
   step.interface_stored = totals.stored_energy * thickness - figures.energy_interface;
   step.dissipated       = (totals.dissipation_cohesive + totals.dissipation_friction) * thickness -
                     (figures.dissipation_cohesive + figures.dissipation_friction);
-  step.change = system.elastic_energy() * thickness - figures.energy_elastic +
-                step.interface_stored + step.dissipated;
+  step.stabilisation = dashpot_work();
+  step.change        = system.elastic_energy() * thickness - figures.energy_elastic +
+                step.interface_stored + step.dissipated + step.stabilisation;
   return step;
 }
 
@@ -190,7 +191,8 @@ QuasiStaticSolver<dim, VectorType>::balanced()
   const StepEnergies step      = step_energies();
   const double       imbalance = std::abs(step.work - step.change);
   if (imbalance <=
-      stepping.balance_tolerance * (std::abs(step.interface_stored) + std::abs(step.dissipated)) +
+      stepping.balance_tolerance * (std::abs(step.interface_stored) + std::abs(step.dissipated) +
+                                    std::abs(step.stabilisation)) +
           1e-6 * control.fracture_energy_scale())
     return true;
   // Along a smooth path halving the step divides the trapezoidal error by about eight;

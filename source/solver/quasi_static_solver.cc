@@ -2,12 +2,14 @@
 // by Newton and, after its review (quasi_static_review.cc), committed and recorded
 // (quasi_static_records.cc) or cut back.
 #include <ljcz/base/number_text.h>
+#include <ljcz/model/lumped_mass.h>
 #include <ljcz/solver/quasi_static_solver.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/vector.h>
 
 #include <cmath>
+#include <type_traits>
 
 namespace ljcz
 {
@@ -21,6 +23,15 @@ displacement_loads(const DGModel<dim> &model)
   for (unsigned int k = 0; k < flags.size(); ++k)
     flags[k] = model.is_displacement_load(k);
   return flags;
+}
+
+/// The solver's own history columns.
+std::vector<std::string>
+extra_columns(const PathFollowingParameters &stepping)
+{
+  if (stepping.viscous_stabilisation > 0.)
+    return {"dissipation_stabilisation"};
+  return {};
 }
 } // namespace
 
@@ -42,12 +53,26 @@ QuasiStaticSolver<dim, VectorType>::QuasiStaticSolver(System                    
                                                          history_load_columns(dg),
                                                          history_measure_names(dg),
                                                          dg.communicator(),
-                                                         pcout),
+                                                         pcout,
+                                                         extra_columns(stepping)),
       fields(dg, output_directory, field_encoding)
 {
   system.initialize_vector(x);
   system.initialize_vector(x_committed);
   system.initialize_vector(x_change);
+  if (stepping.viscous_stabilisation > 0.)
+    {
+      if constexpr (std::is_same_v<VectorType, typename DGModel<dim>::VectorType>)
+        {
+          system.initialize_vector(dashpot_mass);
+          assemble_lumped_mass(dg, dg.material().density, dashpot_mass);
+          for (const ConstrainedDof &dof : dg.constrained_dofs())
+            dashpot_mass[dof.index] = 0.;
+          dashpot_mass.compress(dealii::VectorOperation::insert);
+        }
+      else
+        AssertThrow(false, dealii::ExcMessage("internal: dashpots need the sparse system"));
+    }
   loads.assign(dg.description().n_loads, 0.);
   const unsigned int n_measures = dg.description().measures.size();
   measure_gradients.resize(n_measures);
@@ -351,6 +376,7 @@ QuasiStaticSolver<dim, VectorType>::newton_step(const LoadStage                 
   // contact or stick, Newton from the committed state spends its first iterations finding
   // which (UCS cylinder, 20 mm: 7 iterations a step before the peak, 3 from the prediction).
   // The predicted state is not the committed one, so its tangent is assembled there.
+  set_dashpots(constraint, increment);
   x                    = x_committed;
   const bool predicted = constraint == nullptr && change_increment != 0.;
   if (predicted)
@@ -358,6 +384,36 @@ QuasiStaticSolver<dim, VectorType>::newton_step(const LoadStage                 
   if (constraint == nullptr && (predicted || system.factorises_on_demand()))
     newton.invalidate_tangent();
   return newton.solve(x, loads, borders, max_iterations, watch_branches, predicted);
+}
+
+template <int dim, class VectorType>
+void
+QuasiStaticSolver<dim, VectorType>::set_dashpots(const PathConstraint<dim, VectorType> *constraint,
+                                                 const double                           increment)
+{
+  if (dashpot_mass.size() == 0)
+    return;
+  // dt is the step's increment of the time column: a step cut back is damped harder.
+  dashpot_rate =
+      constraint == nullptr && increment != 0.
+          ? stepping.viscous_stabilisation * stepping.loading_velocity / std::abs(increment)
+          : 0.;
+  system.set_dashpots(dashpot_rate > 0. ? &dashpot_mass : nullptr, dashpot_rate, &x_committed);
+}
+
+template <int dim, class VectorType>
+double
+QuasiStaticSolver<dim, VectorType>::dashpot_work() const
+{
+  if (dashpot_mass.size() == 0)
+    return 0.;
+  VectorType change = x;
+  change -= x_committed;
+  VectorType weighted = change;
+  weighted.scale(dashpot_mass);
+  return 0.5 *
+         (committed_dashpot_rate * (weighted * x_change) + dashpot_rate * (weighted * change)) *
+         thickness;
 }
 
 template <int dim, class VectorType>

@@ -54,6 +54,21 @@ SimulationParameters::parse_parameters(dealii::ParameterHandler &prm, const bool
               "Elastic material/Density",
               material.density,
               "> 0 (kg/m^3) with Solver/Type = explicit");
+  check_entry(path_following.viscous_stabilisation == 0. ||
+                  solver.type == SolverParameters::Type::implicit,
+              "Path following/Viscous stabilisation",
+              path_following.viscous_stabilisation,
+              "0 with Solver/Type = explicit (its damping: subsection Solver/Explicit)");
+  check_entry(path_following.viscous_stabilisation == 0. || material.density > 0.,
+              "Elastic material/Density",
+              material.density,
+              "> 0 (kg/m^3) with Path following/Viscous stabilisation > 0");
+  check_entry(path_following.viscous_stabilisation == 0. ||
+                  linear_solver.strategy != LinearSolverParameters::Strategy::condensed,
+              "Linear solver/Strategy",
+              "condensed",
+              "a sparse strategy with Path following/Viscous stabilisation > 0 (the dashpots "
+              "act on every dof; the condensed system keeps the faces' dofs only)");
 }
 
 namespace
@@ -151,7 +166,8 @@ Simulation<dim>::run(const std::string                                          
   const Strategy strategy = parameters.linear_solver.strategy;
   const bool     condense =
       strategy == Strategy::condensed ||
-      (strategy == Strategy::automatic && interface_dofs > 0. && interface_dofs <= 4000. &&
+      (strategy == Strategy::automatic && parameters.path_following.viscous_stabilisation == 0. &&
+       interface_dofs > 0. && interface_dofs <= 4000. &&
        interface_dofs <= 0.25 * dg->dof_handler().n_dofs());
   if (condense)
     {

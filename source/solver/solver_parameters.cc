@@ -246,8 +246,23 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
   prm.declare_entry("Loading velocity",
                     "1e-8",
                     Patterns::Double(0.),
-                    "Only for the 'time' column: time = accumulated control displacement / "
-                    "velocity, the paper's axis (its runs used 1e-8 m/s) [m/s]; range > 0.");
+                    "For the 'time' column: time = accumulated control displacement / "
+                    "velocity, the paper's axis (its runs used 1e-8 m/s); and the time step of "
+                    "Viscous stabilisation [m/s]; range > 0.");
+  prm.declare_entry(
+      "Viscous stabilisation",
+      "0",
+      Patterns::Double(0.),
+      "A dashpot on every free dof to its position at the last step, c m_i dx_i / dt, with m_i "
+      "its lumped mass (Elastic material/Density) and dt the step's increment of the 'time' "
+      "column: a displacement step that would snap (a brittle peak, faces that fail "
+      "together) then converges, the released energy going into the dashpots, and a cut "
+      "back step is damped harder. The dashpots' work is counted in the energy balance and "
+      "written as dissipation_stabilisation (history.csv, summary.json); keep it a few per "
+      "cent of the work. Before the peak the dashpots carry about c rho L v of stress "
+      "(L the body's size, v Loading velocity): keep that well below the strength. 0 = "
+      "none; only with Control = displacement and a sparse Linear solver/Strategy [1/s]; "
+      "range >= 0.");
   prm.enter_subsection("Two-point measure");
   prm.declare_entry("Name",
                     "cmod",
@@ -322,6 +337,7 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
   energy_tolerance              = prm.get_double("Energy tolerance");
   balance_tolerance             = prm.get_double("Balance tolerance");
   loading_velocity              = prm.get_double("Loading velocity");
+  viscous_stabilisation         = prm.get_double("Viscous stabilisation");
   prm.enter_subsection("Two-point measure");
   const auto coordinates = [&](const std::string &entry) {
     std::vector<double> values;
@@ -362,6 +378,10 @@ PathFollowingParameters::parse_parameters(ParameterHandler &prm)
               stop_force_fraction,
               "a value in [0, 1)");
   check_entry(loading_velocity > 0., path + "Loading velocity", loading_velocity, "> 0 (m/s)");
+  check_entry(viscous_stabilisation == 0. || control == Control::displacement,
+              path + "Viscous stabilisation",
+              viscous_stabilisation,
+              "0 unless Control = displacement (a path constraint's step has no time step)");
   check_entry(control != Control::two_point || !measure_first.empty(),
               path + "Two-point measure/First point",
               "",

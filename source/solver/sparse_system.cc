@@ -152,8 +152,20 @@ SparseSystem<dim>::evaluate(const VectorType          &x,
     energy += loads[k] * conjugates[k];
   energy *= 0.5;
 
+  if (dashpot_mass != nullptr)
+    {
+      dashpot_force = x;
+      dashpot_force -= *dashpot_anchor;
+      dashpot_force.scale(*dashpot_mass);
+      r.add(dashpot_rate, dashpot_force);
+    }
+
   if (with_tangent)
     {
+      if (dashpot_mass != nullptr)
+        for (const auto i : dashpot_mass->locally_owned_elements())
+          if ((*dashpot_mass)[i] != 0.)
+            tangent.add(i, i, dashpot_rate * (*dashpot_mass)[i]);
       tangent.compress(dealii::VectorOperation::add);
       for (unsigned int k = 0; k < n_loads; ++k)
         {
@@ -182,6 +194,15 @@ bool
 SparseSystem<dim>::solve(const VectorType &rhs, VectorType &solution)
 {
   return tangent_solver->solve(rhs, solution);
+}
+
+template <int dim>
+void
+SparseSystem<dim>::set_dashpots(const VectorType *mass, const double rate, const VectorType *anchor)
+{
+  dashpot_mass   = mass;
+  dashpot_rate   = rate;
+  dashpot_anchor = anchor;
 }
 
 template <int dim>

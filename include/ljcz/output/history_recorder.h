@@ -35,8 +35,8 @@ struct HistoryRow
  * fixed columns come first, then per load factor two columns named by the scene
  * ("<name>_displacement", "<name>_force" for a displacement load, "<name>_traction",
  * "<name>_displacement" for a traction), then the measures, then the solver's own columns
- * (the explicit solver's kinetic and damping energy). Rank 0 writes; a row of zeros stands
- * for the unloaded start.
+ * (the explicit solver's kinetic and damping energy, the quasi-static one's dashpot work).
+ * Rank 0 writes; a row of zeros stands for the unloaded start.
  */
 class HistoryRecorder
 {

@@ -53,6 +53,19 @@ public:
     return false;
   }
 
+  /// Dashpots from every free dof to `anchor`: from now on evaluate() adds
+  /// rate mass_i (x_i - anchor_i) to the residual and rate mass_i to the tangent's diagonal,
+  /// and leaves the conjugates and the elastic energy as they were (the caller counts the
+  /// dashpots' work). `mass` is zero on prescribed dofs; both vectors must outlive their use.
+  /// Null: none.
+  virtual void
+  set_dashpots(const VectorType *mass, double rate, const VectorType *anchor)
+  {
+    (void)rate;
+    (void)anchor;
+    AssertThrow(mass == nullptr, dealii::ExcMessage("internal: this system has no dashpots"));
+  }
+
   /// Why the last failed solve failed, naming the entries to change.
   virtual std::string
   linear_failure() const

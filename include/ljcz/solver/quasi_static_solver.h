@@ -2,8 +2,8 @@
 #define ljcz_solver_quasi_static_solver_h
 
 #include <ljcz/base/json_writer.h>
-#include <ljcz/output/field_output.h>
 #include <ljcz/output/checkpoint.h>
+#include <ljcz/output/field_output.h>
 #include <ljcz/output/history_recorder.h>
 #include <ljcz/output/output_schedule.h>
 #include <ljcz/solver/bordered_newton.h>
@@ -179,7 +179,9 @@ private:
     double work = 0.;
     /// Change of the interface's stored energy, and what the faces dissipated.
     double interface_stored = 0., dissipated = 0.;
-    /// Change of everything stored and dissipated, bulk included.
+    /// What the dashpots of Viscous stabilisation took.
+    double stabilisation = 0.;
+    /// Change of everything stored and dissipated, bulk included, and the dashpots' work.
     double change = 0.;
   };
   StepEnergies
@@ -195,6 +197,15 @@ private:
   /// dissipated energy to Path following/Balance tolerance of the interface's share of it?
   bool
   balanced();
+
+  /// The dashpots' work in the step just computed (per the thickness), trapezoidal as the
+  /// external work: their force at the committed state and at the current one.
+  double
+  dashpot_work() const;
+
+  /// Set the dashpots of the next step (none under a path constraint) from its increment.
+  void
+  set_dashpots(const PathConstraint<dim, VectorType> *constraint, double increment);
 
   /// The energy scale of dissipation increments: the external work so far.
   double
@@ -228,6 +239,12 @@ private:
   EnergyLedger                    ledger;
 
   VectorType x, x_committed;
+  /// Path following/Viscous stabilisation: the lumped mass of the free dofs (zero on the
+  /// prescribed ones; empty without dashpots) and the dashpots' c / dt in the step being
+  /// computed and in the last committed one (0: none). The committed state carries the
+  /// force committed_dashpot_rate x mass x x_change.
+  VectorType dashpot_mass;
+  double     dashpot_rate = 0., committed_dashpot_rate = 0.;
   /// The change of x in the last committed step, and that step's load increment where it
   /// was a displacement step of the current stage (else 0): the next one's prediction.
   VectorType x_change;

@@ -102,6 +102,8 @@ struct PathFollowingParameters
   double        energy_tolerance              = 0.05;
   double        balance_tolerance             = 0.005;
   double        loading_velocity              = 1e-8;
+  /// Dashpots on the free dofs in displacement steps, c in 1/s (0: none).
+  double viscous_stabilisation = 0.;
 
   /// Subsection "Two-point measure": recorded in history.csv when First point is set,
   /// prescribed under control 'two-point'. Coordinates as given (dim checked by the scene).

@@ -47,6 +47,9 @@ public:
   linear_failure() const override;
 
   void
+  set_dashpots(const VectorType *mass, double rate, const VectorType *anchor) override;
+
+  void
   conjugate_derivatives(unsigned int         load,
                         VectorType          &gradient,
                         std::vector<double> &d_loads) const override;
@@ -117,6 +120,12 @@ private:
   /// u_ghosted in the local column numbering of the bulk matrix.
   std::vector<double>     column_values;
   std::vector<VectorType> lifts_ghosted;
+
+  /// set_dashpots(): null when there are none; their force is a work vector.
+  const VectorType *dashpot_mass   = nullptr;
+  const VectorType *dashpot_anchor = nullptr;
+  double            dashpot_rate   = 0.;
+  VectorType        dashpot_force;
 
   std::vector<dealii::types::global_dof_index> prescribed_rows;
   dealii::TrilinosWrappers::SparseMatrix       tangent;

@@ -18,12 +18,15 @@ struct StateFigures
   double energy_interface     = 0.;
   double dissipation_cohesive = 0.;
   double dissipation_friction = 0.;
+  /// The dashpots' work (Path following/Viscous stabilisation).
+  double dissipation_stabilisation = 0.;
 
   /// Stored and dissipated energy: what the external work went into.
   double
   energy_accounted() const
   {
-    return energy_elastic + energy_interface + dissipation_cohesive + dissipation_friction;
+    return energy_elastic + energy_interface + dissipation_cohesive + dissipation_friction +
+           dissipation_stabilisation;
   }
 };
 
