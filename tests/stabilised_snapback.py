@@ -25,10 +25,17 @@ Two coefficients c, 3 /s and 0.3 /s, at Loading velocity v = 0.1 m/s, each check
   (at most F_peak times the grip's travel during the jump, read from the rows).
 The smaller coefficient is the closer to R (the error is of first order in c v). Two ranks
 give the rows of one to 1e-8 (the Newton tolerance), the dashpots on each rank's own dofs.
+A run stopped by SIGTERM in the jump (where the committed state still carries the dashpots'
+force, which the next step's work counts) and resumed from its checkpoint ends bit for bit as
+the run that was not stopped.
 """
 
+import os
+import signal
+import subprocess
 import sys
 import tempfile
+import time
 
 import ljcz_testing as t
 from scene_snapback import path_distance
@@ -37,12 +44,40 @@ COEFFICIENTS = (3., 0.3)
 LOADING_VELOCITY = 0.1
 JUMP_TRAVEL = 1e-3
 MPI_TOLERANCE = 1e-8
+# A checkpoint and a frame after every step: the steps then take long enough (milliseconds)
+# for the stop to land in the jump.
+CHECKPOINTS = ("set Output interval = 1\n"
+               "subsection Checkpoint\n set Steps = 1\n set Seconds = 0\nend\n")
 
 
 def settings(coefficient):
     return ("subsection Path following\n set Control = displacement\n"
             " set Loading velocity = %.17g\n set Viscous stabilisation = %.17g\nend\n"
             % (LOADING_VELOCITY, coefficient))
+
+
+def check_resume(checks, ljcz, prm, output, jump_row, reference):
+    """Stop the run of `prm` by SIGTERM once history.csv has reached the jump, resume it, and
+    compare its rows with `reference`'s."""
+    history = os.path.join(output, "history.csv")
+    process = subprocess.Popen([ljcz, prm], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    while process.poll() is None and not (
+            os.path.exists(history) and len(open(history).readlines()) > jump_row):
+        time.sleep(0.001)
+    process.send_signal(signal.SIGTERM)
+    process.wait()
+    stopped = len(open(history).readlines()) - 2
+    resumed = subprocess.run([ljcz, "--resume", output, prm], capture_output=True, text=True)
+    checks.check(process.returncode == 2 and resumed.returncode == 0,
+                 "stopped after step %d (exit code %d), resumed (exit code %d)"
+                 % (stopped, process.returncode, resumed.returncode))
+    _, header, rows = t.read_outputs(output)
+    _, _, reference_rows = reference
+    if checks.check(len(rows) == len(reference_rows), "resumed: %d rows, the run not stopped %d"
+                    % (len(rows), len(reference_rows))):
+        worst, where = t.largest_relative_difference(header, reference_rows, rows)
+        checks.check(worst == 0., "resumed against the run not stopped: largest relative "
+                     "difference %.2e (%s)" % (worst, where))
 
 
 class Bar:
@@ -130,7 +165,8 @@ def main():
 
         errors, runs = [], {}
         for coefficient in COEFFICIENTS:
-            prm, output = t.write_prm(base, tmp, "c-%g" % coefficient, settings(coefficient))
+            prm, output = t.write_prm(base, tmp, "c-%g" % coefficient,
+                                      settings(coefficient) + CHECKPOINTS)
             runs[coefficient] = check_run(checks, bar, coefficient, output, t.run(ljcz, prm))
             errors.append(abs(runs[coefficient][2] - bar.release))
         checks.check(errors[1] < errors[0], "the dashpots' work nears the release as c falls: "
@@ -138,6 +174,13 @@ def main():
                      % (errors[0], COEFFICIENTS[0], errors[1], COEFFICIENTS[1]))
 
         coefficient = COEFFICIENTS[0]
+        header, rows, _ = runs[coefficient]
+        u = t.column(header, rows, "displacement")
+        jump_row = next(i for i in range(1, len(rows)) if u[i] - u[i - 1] < 1e-3 * u[1])
+        prm, output = t.write_prm(base, tmp, "c-%g-resumed" % coefficient,
+                                  settings(coefficient) + CHECKPOINTS)
+        check_resume(checks, ljcz, prm, output, jump_row + 3, (None, header, rows))
+
         prm, output = t.write_prm(base, tmp, "c-%g-np2" % coefficient, settings(coefficient))
         result = t.run(ljcz, prm, ranks=2)
         checks.check(result.returncode == 0, "2 ranks: exit code %d" % result.returncode)
