@@ -26,7 +26,9 @@ Also: a SIGTERM ends the run with exit status 2 and a summary.json that says so
 resume whose prm changes an entry of the problem is refused with one line naming the
 entry, leaving the outputs as they were; a truncated newest checkpoint (a kill while it
 was written) makes the resume fall back to the one before, with the same result; a run
-whose law is given by its Shear strength resumes from its checkpoints' parameters.prm alone.
+whose law is given by its Shear strength resumes from its checkpoints' parameters.prm alone;
+a run of scene mesh stopped past its peak resumes with its own record (summary.json's
+figures) bit for bit.
 """
 
 import json
@@ -210,6 +212,7 @@ def main():
 
         if ranks == 1:
             serial_only(checks, ljcz, base, tmp, n_steps, reference)
+            mesh_scene_restart(checks, ljcz, base, tmp)
         explicit_restarts(checks, ljcz, base, tmp, draw, ranks)
         if ranks == 1:
             series_refused(checks, ljcz, tmp, base)
@@ -271,6 +274,38 @@ def serial_only(checks, ljcz, base, tmp, n_steps, reference):
                     "Shear strength: resumed from parameters.prm alone, exits 0 (%d %s)"
                     % (result.returncode, result.stderr.strip()[-300:])):
         compare(checks, "Shear strength, resumed", strength_reference, t.read_outputs(output))
+
+
+def mesh_scene_restart(checks, ljcz, base, tmp):
+    """Scene mesh (prm/mode_I_mesh.prm) keeps a record of its own (the process zone at the
+    peak, where the crack started) in the checkpoint: stopped by SIGTERM after its peak and
+    resumed, every summary.json figure is the uninterrupted run's."""
+    top = os.path.dirname(os.path.dirname(os.path.abspath(base)))
+    mesh_prm = os.path.join(top, "prm", "mode_I_mesh.prm")
+    settings = NO_CHECKPOINTS + "subsection Mesh\n set File = %s\nend\n" % os.path.join(
+        top, "meshes", "mode_I_block.msh")
+    prm, output = t.write_prm(mesh_prm, tmp, "mesh-reference", settings)
+    result = subprocess.run([ljcz, prm], capture_output=True, text=True, timeout=600)
+    checks.check(result.returncode == 0, "scene mesh: uninterrupted run exits 0 (%d %s)"
+                 % (result.returncode, result.stderr.strip()[-300:]))
+    reference = t.read_outputs(output)
+    _, header, rows = reference
+    force = header.index("force")
+    peak_step = max(range(len(rows)), key=lambda i: rows[i][force])
+    stop_step = (peak_step + len(rows)) // 2
+    prm, output = t.write_prm(mesh_prm, tmp, "mesh-sigterm", settings)
+    status, _ = run_until(ljcz, prm, output, 1, stop_step, signal.SIGTERM)
+    stopped = json.load(open(os.path.join(output, "summary.json")))["steps"]
+    result = resume(ljcz, output, 1)
+    checks.check(status == 2 and peak_step < stopped < len(rows) - 1 and result.returncode == 0,
+                 "scene mesh: stopped after step %d (peak at step %d, exit %d), resumed (exit %d)"
+                 % (stopped, peak_step, status, result.returncode))
+    resumed = t.read_outputs(output)
+    checks.check(len(reference[0]["figures"]) > 0
+                 and resumed[0]["figures"] == reference[0]["figures"],
+                 "scene mesh, resumed: every figure of summary.json bit for bit (%s)"
+                 % ", ".join(sorted(reference[0]["figures"])))
+    compare(checks, "scene mesh, resumed", reference, resumed)
 
 
 def explicit_restarts(checks, ljcz, base, tmp, draw, ranks):
