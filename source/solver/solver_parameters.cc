@@ -260,7 +260,9 @@ PathFollowingParameters::declare_parameters(ParameterHandler  &prm,
       "back step is damped harder. The dashpots' work is counted in the energy balance and "
       "written as dissipation_stabilisation (history.csv, summary.json); keep it a few per "
       "cent of the work. Before the peak the dashpots carry about c rho L v of stress "
-      "(L the body's size, v Loading velocity): keep that well below the strength. 0 = "
+      "(L the body's size, v Loading velocity): keep that well below the strength. Only "
+      "the product c v matters, so set Loading velocity with it (prm/ucs_stabilised.prm: "
+      "2000 /s at 0.1 m/s; the default velocity of 1e-8 m/s makes any c negligible). 0 = "
       "none; only with Control = displacement and a sparse Linear solver/Strategy [1/s]; "
       "range >= 0.");
   prm.enter_subsection("Two-point measure");
