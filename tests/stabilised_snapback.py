@@ -60,13 +60,19 @@ def check_resume(checks, ljcz, prm, output, jump_row, reference):
     """Stop the run of `prm` by SIGTERM once history.csv has reached the jump, resume it, and
     compare its rows with `reference`'s."""
     history = os.path.join(output, "history.csv")
-    process = subprocess.Popen([ljcz, prm], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    while process.poll() is None and not (
-            os.path.exists(history) and len(open(history).readlines()) > jump_row):
+
+    def steps_written():
+        if not os.path.exists(history):
+            return 0
+        with open(history) as handle:
+            return max(handle.read().count("\n") - 2, 0)
+
+    process = subprocess.Popen([ljcz, prm], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    while process.poll() is None and steps_written() < jump_row:
         time.sleep(0.001)
     process.send_signal(signal.SIGTERM)
     process.wait()
-    stopped = len(open(history).readlines()) - 2
+    stopped = steps_written()
     resumed = subprocess.run([ljcz, "--resume", output, prm], capture_output=True, text=True)
     checks.check(process.returncode == 2 and resumed.returncode == 0,
                  "stopped after step %d (exit code %d), resumed (exit code %d)"
