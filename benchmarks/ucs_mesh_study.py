@@ -3,7 +3,7 @@
 
     /usr/bin/python3 benchmarks/ucs_mesh_study.py [--sizes 0.02 0.012 ...] [--ranks 1]
         [--strain 6e-3] [--stop 0.5] [--max-steps N] [--strategy "sparse direct"]
-        [--calibrate [--guesses T1 T2]] [--append] [--explicit VELOCITY]
+        [--calibrate [--guesses T1 T2]] [--append] [--explicit VELOCITY] [--seeds 1 2 ...]
 
 For each element size (meshes/ucs_cylinder.geo meshed by gmsh): cells, dofs, cohesive
 faces, peak axial stress and its error against the experiment (40.03 MPa) and the paper's
@@ -17,6 +17,11 @@ stress has fallen to --stop of the peak.
 --explicit VELOCITY: the explicit solver (Solver/Type = explicit, undamped, the platen
 driven at VELOCITY m/s) instead of the implicit one: no Newton iterations or
 factorisations. Its files are named ..._explicit.
+
+--seeds: more than one mesh of each size, gmsh's Mesh.RandomSeed (meshes/ucs_cylinder.geo's
+mesh_seed; 1 is the mesh every other run uses). How far apart the peaks of meshes of one
+size lie says how much of the spread between sizes is the mesh's chance. Its files are
+named ..._realisations, with a plot of every peak against the element size.
 
 --calibrate: the Shear strength (the one calibrated input, prm/ucs.prm) on the 8 mm mesh
 by the secant method on the peak stress, to the experiment's 40.03 MPa within 0.5 %, from
@@ -33,6 +38,7 @@ import csv
 import math
 import os
 import re
+import subprocess
 import tempfile
 
 import bench_tools as b
@@ -51,10 +57,24 @@ def explicit_settings(velocity, extra=""):
             " end\nend\n" % (velocity, extra))
 
 
-def prm(size, strain, stop, max_steps, strategy, shear_strength=None, velocity=None):
+GEOMETRY = os.path.join(b.ROOT, "meshes", "ucs_cylinder.geo")
+
+
+def mesh_file(size, seed, directory, name):
+    """The mesh to run: the .geo itself (ljcz meshes it) for seed 1, else the .msh gmsh writes
+    for that seed."""
+    if seed == 1:
+        return GEOMETRY
+    mesh = os.path.join(directory, name + ".msh")
+    subprocess.run(["gmsh", "-3", "-format", "msh41", "-setnumber", "element_size", "%g" % size,
+                    "-setnumber", "mesh_seed", str(seed), GEOMETRY, "-o", mesh],
+                   check=True, stdout=subprocess.DEVNULL)
+    return mesh
+
+
+def prm(mesh, size, strain, stop, max_steps, strategy, shear_strength=None, velocity=None):
     text = open(os.path.join(b.ROOT, "prm", "ucs.prm")).read()
-    text += "\nsubsection Mesh\n set File = %s\n set Element size = %g\nend\n" % (
-        os.path.join(b.ROOT, "meshes", "ucs_cylinder.geo"), size)
+    text += "\nsubsection Mesh\n set File = %s\n set Element size = %g\nend\n" % (mesh, size)
     text += "subsection Stage 1\n set Target load factor = %g\nend\n" % (strain * HEIGHT)
     text += ("subsection Path following\n set Stop force fraction = %g\n set Maximum steps = %d\nend\n"
              % (stop, max_steps))
@@ -73,10 +93,12 @@ def youngs_modulus():
     return float(re.search(r"set Young's modulus\s*=\s*(\S+)", text).group(1))
 
 
-def run(size, args, directory, shear_strength=None):
-    name = "h%g%s" % (size * 1e3, "" if shear_strength is None else "-t%g" % (shear_strength / 1e6))
+def run(size, args, directory, shear_strength=None, seed=1):
+    name = "h%g%s%s" % (size * 1e3, "" if shear_strength is None else "-t%g" % (shear_strength / 1e6),
+                        "" if seed == 1 else "-seed%d" % seed)
     usage = {}
-    summary, seconds, stdout = b.run(prm(size, args.strain, args.stop, args.max_steps, args.strategy,
+    mesh = mesh_file(size, seed, directory, name)
+    summary, seconds, stdout = b.run(prm(mesh, size, args.strain, args.stop, args.max_steps, args.strategy,
                                          shear_strength, args.explicit), directory, name, args.ranks,
                                      usage)
     with open(os.path.join(directory, name, "history.csv")) as handle:
@@ -97,7 +119,7 @@ def run(size, args, directory, shear_strength=None):
     E_eff = figures.get("effective_youngs_modulus", {}).get("value", float("nan"))
     plane = figures.get("fracture_plane_angle", {}).get("value", float("nan"))
     thickness = figures.get("fracture_plane_thickness", {}).get("value", float("nan"))
-    result = dict(size=size, cells=summary["n_cells"], dofs=summary["n_dofs"],
+    result = dict(size=size, seed=seed, cells=summary["n_cells"], dofs=summary["n_dofs"],
                   faces=summary["n_cohesive_faces"], peak=peak, strain_at_peak=strain_at_peak,
                   past_peak=k < len(rows) - 1 and stress[-1] < stress[k],
                   final_fraction=stress[-1] / peak if peak > 0. else 0.,
@@ -108,10 +130,10 @@ def run(size, args, directory, shear_strength=None):
                   balance=summary["energy_balance_error"], curve=(strain, stress),
                   message=summary["message"], factorisations=factorisations,
                   factorisation_seconds=factorisation_seconds, face_seconds=face_seconds)
-    print("h = %4.1f mm: %6d cells %7d dofs %6d faces | peak %6.2f MPa (%+.1f %% exp, %+.1f %% paper) "
+    print("h = %4.1f mm, seed %d: %6d cells %7d dofs %6d faces | peak %6.2f MPa (%+.1f %% exp, %+.1f %% paper) "
           "at %.3f per mille | E_eff %.2f GPa | %d steps %d Newton | %.0f s, %.0f MB | down to %.0f %% "
           "of the peak, crack ratio %.3g, fracture plane %.1f degrees (%.1f mm thick) | %s"
-          % (size * 1e3, result["cells"], result["dofs"], result["faces"], peak / 1e6,
+          % (size * 1e3, seed, result["cells"], result["dofs"], result["faces"], peak / 1e6,
              100. * (peak / EXPERIMENT[0] - 1.), 100. * (peak / PAPER[0] - 1.),
              1e3 * strain_at_peak, result["E_eff"] / 1e9, result["steps"], result["newton"], seconds,
              result["memory"], 100. * result["final_fraction"], result["crack_ratio"], plane,
@@ -152,6 +174,26 @@ def plot(curves, suffix):
     b.save_plot(plt, figure, "ucs_stress_strain%s.png" % suffix)
 
 
+def plot_realisations(results, suffix):
+    """results/ucs_peaks<suffix>.png: every mesh's peak against its element size, with the
+    experiment's and the +-2 % band."""
+    plt = b.pyplot()
+    if plt is None:
+        return
+    figure, axes = plt.subplots(figsize=(6, 4))
+    for seed in sorted({r["seed"] for r in results}):
+        mine = [r for r in results if r["seed"] == seed]
+        axes.plot([1e3 * r["size"] for r in mine], [r["peak"] / 1e6 for r in mine], "o",
+                  label="mesh seed %d" % seed)
+    axes.axhline(EXPERIMENT[0] / 1e6, color="k", label="experiment")
+    axes.axhspan(0.98 * EXPERIMENT[0] / 1e6, 1.02 * EXPERIMENT[0] / 1e6, color="0.9",
+                 label="experiment +-2 %")
+    axes.set_xlabel("element size (mm)")
+    axes.set_ylabel("peak axial stress (MPa)")
+    axes.legend()
+    b.save_plot(plt, figure, "ucs_peaks%s.png" % suffix)
+
+
 def merged(name, header, rows):
     """`rows` (first column the element size in mm) and the rows of results/`name` for the
     other sizes, coarsest first, under the union of both headers (a column one side lacks
@@ -184,6 +226,7 @@ def main():
                         help="the first two Shear strengths of --calibrate, Pa")
     parser.add_argument("--append", action="store_true")
     parser.add_argument("--explicit", type=float, metavar="VELOCITY")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[1])
     args = parser.parse_args()
     directory = tempfile.mkdtemp(prefix="ljcz-ucs-")
     if args.calibrate:
@@ -193,20 +236,21 @@ def main():
     results = []
     # Written after every run: a long study stopped half way keeps the sizes it finished.
     for size in args.sizes:
-        results.append(run(size, args, directory))
-        write_results(results, args, E)
+        for seed in args.seeds:
+            results.append(run(size, args, directory, seed=seed))
+            write_results(results, args, E)
 
 
 def write_results(results, args, E):
     sections = sorted({key for r in results for key in r["timings"]})
-    header = (["element_size_mm", "cells", "dofs", "cohesive_faces", "peak_stress_MPa",
+    header = (["element_size_mm", "mesh_seed", "cells", "dofs", "cohesive_faces", "peak_stress_MPa",
                "error_vs_experiment", "error_vs_paper", "strain_at_peak_per_mille", "past_peak",
                "effective_youngs_modulus_GPa", "E_eff_over_E", "steps", "newton_iterations",
                "wall_seconds", "ranks", "crack_ratio", "energy_balance_error", "factorisations",
                "seconds_factorisation", "seconds_cohesive_faces", "final_stress_fraction",
                "fracture_plane_angle_degrees", "fracture_plane_thickness_mm", "max_rss_mb"]
               + ["seconds_" + s.replace(" ", "_") for s in sections])
-    rows = [[r["size"] * 1e3, r["cells"], r["dofs"], r["faces"], "%.4f" % (r["peak"] / 1e6),
+    rows = [[r["size"] * 1e3, r["seed"], r["cells"], r["dofs"], r["faces"], "%.4f" % (r["peak"] / 1e6),
              "%.4f" % (r["peak"] / EXPERIMENT[0] - 1.), "%.4f" % (r["peak"] / PAPER[0] - 1.),
              "%.4f" % (1e3 * r["strain_at_peak"]), r["past_peak"], "%.4f" % (r["E_eff"] / 1e9),
              "%.4f" % (r["E_eff"] / E), r["steps"], r["newton"], "%.1f" % r["wall"], args.ranks,
@@ -216,16 +260,21 @@ def write_results(results, args, E):
              "%.0f" % r["memory"]]
             + ["%.2f" % r["timings"].get(s, 0.) for s in sections] for r in results]
     print(b.table(header, rows))
-    curves = [[r["size"] * 1e3, "%.6g" % e, "%.6g" % s] for r in results
-              for e, s in zip(*r["curve"])]
-    suffix = "_explicit" if args.explicit else ""
+    realisations = args.seeds != [1]
+    curve_header = ["element_size_mm"] + (["mesh_seed"] if realisations else []) + ["strain",
+                                                                                   "stress_Pa"]
+    curves = [[r["size"] * 1e3] + ([r["seed"]] if realisations else []) + ["%.6g" % e, "%.6g" % s]
+              for r in results for e, s in zip(*r["curve"])]
+    suffix = ("_explicit" if args.explicit else "") + ("_realisations" if realisations else "")
     if args.append:
         header, rows = merged("ucs_mesh_study%s.csv" % suffix, header, rows)
-        _, curves = merged("ucs_curves%s.csv" % suffix, ["element_size_mm", "strain", "stress_Pa"],
-                           curves)
+        _, curves = merged("ucs_curves%s.csv" % suffix, curve_header, curves)
     b.write_csv("ucs_mesh_study%s.csv" % suffix, header, rows)
-    b.write_csv("ucs_curves%s.csv" % suffix, ["element_size_mm", "strain", "stress_Pa"], curves)
-    plot(curves, suffix)
+    b.write_csv("ucs_curves%s.csv" % suffix, curve_header, curves)
+    if realisations:
+        plot_realisations(results, suffix)
+    else:
+        plot(curves, suffix)
 
 
 if __name__ == "__main__":
