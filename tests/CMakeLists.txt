@@ -68,6 +68,10 @@ add_test(NAME scene_ucs_mpi
                  $<TARGET_FILE:ljcz> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scene_ucs)
 set_tests_properties(scene_ucs_mpi PROPERTIES LABELS "scene;mesh;mpi;long" PROCESSORS 2
                      TIMEOUT 3600 FIXTURES_REQUIRED ucs_serial_run)
+# Linear solver/Factorisation reuse on the same cylinder: the path of a factorisation of
+# every tangent.
+ljcz_add_run_test(factorisation_reuse "solver;mesh" ${CMAKE_SOURCE_DIR}
+                  ${CMAKE_CURRENT_BINARY_DIR}/factorisation_reuse)
 
 # The command line a new user tries first.
 ljcz_add_run_test(command_line "unit;output" ${CMAKE_SOURCE_DIR}/prm)

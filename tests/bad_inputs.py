@@ -234,6 +234,10 @@ def main():
         ("local damping coefficient 1",
          dict(mode_I={}, extra="subsection Solver\n set Type = explicit\n subsection Explicit\n"
               "  set Damping coefficient = 1\n end\nend"), ["Damping coefficient"], "1"),
+        ("factorisation reuse with the iterative strategy",
+         dict(mode_I={}, extra="subsection Linear solver\n set Strategy = sparse iterative\n"
+              " set Factorisation reuse = 20\nend"),
+         ["Linear solver/Strategy", "Factorisation reuse"], "sparse iterative"),
         # Viscous stabilisation: displacement steps of the sparse system, with a mass.
         ("stabilisation under arc-length control",
          dict(mode_I={}, extra="subsection Path following\n set Viscous stabilisation = 10\n"

@@ -205,6 +205,11 @@ Simulation<dim>::drive(System                                                   
       solver.out() << "Sparse system: " << spent.factorisations << " factorisations, "
                    << spent.factorisation_seconds << " s; cohesive faces "
                    << system.cohesive_face_seconds() << " s (rank 0)" << std::endl;
+      if (spent.reused_solves > 0)
+        solver.out() << "Factorisation reuse: " << spent.reused_solves
+                     << " solves by GMRES on earlier factors, " << spent.reuse_iterations
+                     << " iterations; " << spent.reuse_fallbacks
+                     << " attempts that did not converge and factorised" << std::endl;
     }
   return finished;
 }

@@ -101,13 +101,21 @@ LinearSolverParameters::declare_parameters(ParameterHandler &prm)
   prm.declare_entry("Iterative tolerance",
                     "1e-10",
                     Patterns::Double(0.),
-                    "Strategy = sparse iterative: the residual of each linear solve relative to "
-                    "its right-hand side; Newton's own Residual tolerance decides convergence.");
+                    "Strategy = sparse iterative, and Factorisation reuse: the residual of each "
+                    "GMRES solve relative to its right-hand side; Newton's own Residual "
+                    "tolerance decides convergence.");
   prm.declare_entry("Maximum linear iterations",
                     "1000",
                     Patterns::Integer(1),
                     "Strategy = sparse iterative: GMRES iterations of one solve before the Newton "
                     "iteration counts as failed (the step is then cut back).");
+  prm.declare_entry("Factorisation reuse",
+                    "0",
+                    Patterns::Integer(0),
+                    "Sparse direct: a tangent is first solved by GMRES preconditioned with the "
+                    "last factorisation, to Iterative tolerance in at most this many iterations, "
+                    "and factorised only when that fails; 0 factorises every tangent. Pays where "
+                    "a factorisation costs many solves with it (large 3D meshes).");
   prm.leave_subsection();
 }
 
@@ -123,11 +131,18 @@ LinearSolverParameters::parse_parameters(ParameterHandler &prm)
   direct_solver            = prm.get("Direct solver");
   iterative_tolerance      = prm.get_double("Iterative tolerance");
   max_linear_iterations    = prm.get_integer("Maximum linear iterations");
+  factorisation_reuse      = prm.get_integer("Factorisation reuse");
   prm.leave_subsection();
   check_entry(iterative_tolerance > 0. && iterative_tolerance < 1.,
               "Linear solver/Iterative tolerance",
               iterative_tolerance,
               "in (0, 1)");
+  check_entry(factorisation_reuse == 0 || strategy == Strategy::sparse_direct ||
+                  strategy == Strategy::automatic,
+              "Linear solver/Strategy",
+              chosen,
+              "sparse direct or automatic with Linear solver/Factorisation reuse > 0 (it reuses "
+              "the factorisation of the whole tangent)");
 }
 
 void

@@ -12,8 +12,11 @@
 
 namespace ljcz
 {
-DirectTangentSolver::DirectTangentSolver(const std::string &amesos_solver)
-    : solver_name(amesos_solver)
+DirectTangentSolver::DirectTangentSolver(const std::string &amesos_solver,
+                                         const unsigned int reuse_iterations,
+                                         const double       reuse_tolerance)
+    : solver_name(amesos_solver), reuse_iterations(reuse_iterations),
+      reuse_tolerance(reuse_tolerance)
 {
 }
 
@@ -42,7 +45,8 @@ DirectTangentSolver::factorise()
       AssertThrow(amesos->SymbolicFactorization() == 0,
                   dealii::ExcMessage("the symbolic factorisation of the tangent failed (" +
                                      solver_name + ")"));
-      analysed = &epetra;
+      analysed     = &epetra;
+      factors_held = false;
     }
   ++spent.factorisations;
   // A tangent can be singular along the path (MUMPS: INFOG(1) = -10 on the 20 mm UCS
@@ -60,20 +64,61 @@ DirectTangentSolver::factorise()
                       ": singular or too ill-conditioned; if from the first step on, the "
                       "specimen is free to move: check its Boundary condition entries)";
   factors_current = factorised;
+  factors_held    = factorised;
   return factorised;
 }
 
-bool
-DirectTangentSolver::solve(const VectorType &rhs, VectorType &solution)
+void
+DirectTangentSolver::apply_factors(const VectorType &rhs, VectorType &solution)
 {
-  if (!factors_current && !factorise())
-    return false;
   problem.SetLHS(&solution.trilinos_vector());
   problem.SetRHS(const_cast<Epetra_MultiVector *>(
       static_cast<const Epetra_MultiVector *>(&rhs.trilinos_vector())));
   AssertThrow(amesos->Solve() == 0,
               dealii::ExcMessage("the direct solve with the factorised tangent failed (" +
                                  solver_name + ")"));
+}
+
+bool
+DirectTangentSolver::solve_with_earlier_factors(const VectorType &rhs, VectorType &solution)
+{
+  struct EarlierFactors
+  {
+    DirectTangentSolver *solver;
+    void
+    vmult(VectorType &dst, const VectorType &src) const
+    {
+      solver->apply_factors(src, dst);
+    }
+  } preconditioner{this};
+  // Right preconditioning: the tolerance bounds the current tangent's own residual.
+  dealii::SolverControl control(reuse_iterations, reuse_tolerance * rhs.l2_norm(), false, false);
+  dealii::SolverGMRES<VectorType> gmres(
+      control, dealii::SolverGMRES<VectorType>::AdditionalData(reuse_iterations + 2, true));
+  solution = 0.;
+  try
+    {
+      gmres.solve(*matrix, solution, rhs, preconditioner);
+    }
+  catch (const dealii::SolverControl::NoConvergence &)
+    {
+      ++spent.reuse_fallbacks;
+      return false;
+    }
+  ++spent.reused_solves;
+  spent.reuse_iterations += control.last_step();
+  return true;
+}
+
+bool
+DirectTangentSolver::solve(const VectorType &rhs, VectorType &solution)
+{
+  if (!factors_current && factors_held && reuse_iterations > 0 &&
+      &matrix->trilinos_matrix() == analysed && solve_with_earlier_factors(rhs, solution))
+    return true;
+  if (!factors_current && !factorise())
+    return false;
+  apply_factors(rhs, solution);
   return true;
 }
 
@@ -153,7 +198,8 @@ make_tangent_solver(const dealii::DoFHandler<dim> &dof_handler,
 {
   if (parameters.strategy == LinearSolverParameters::Strategy::sparse_iterative)
     return std::make_unique<IterativeTangentSolver<dim>>(dof_handler, parameters);
-  return std::make_unique<DirectTangentSolver>(parameters.direct_solver);
+  return std::make_unique<DirectTangentSolver>(
+      parameters.direct_solver, parameters.factorisation_reuse, parameters.iterative_tolerance);
 }
 
 template class IterativeTangentSolver<2>;

@@ -52,6 +52,9 @@ struct LinearSolverParameters
   /// iteration limit of one solve.
   double       iterative_tolerance   = 1e-10;
   unsigned int max_linear_iterations = 1000;
+  /// Sparse direct: GMRES iterations with an earlier factorisation as the preconditioner
+  /// before a tangent is factorised itself (0: every tangent is factorised).
+  unsigned int factorisation_reuse = 0;
 
   static void
   declare_parameters(dealii::ParameterHandler &prm);

@@ -34,6 +34,12 @@ public:
   {
     unsigned int factorisations        = 0;
     double       factorisation_seconds = 0.;
+    /// Direct: solves made by GMRES with an earlier factorisation as the preconditioner
+    /// (Factorisation reuse), their GMRES iterations, and the GMRES attempts that did not
+    /// converge (each of them followed by a factorisation).
+    unsigned int reused_solves    = 0;
+    unsigned int reuse_iterations = 0;
+    unsigned int reuse_fallbacks  = 0;
   };
 
   virtual ~TangentSolver() = default;
@@ -66,12 +72,17 @@ protected:
 /**
  * A sparse direct factorisation (Trilinos Amesos: MUMPS, KLU or LAPACK). The symbolic
  * analysis (ordering) is done once per sparsity pattern, and the numeric factorisation
- * at the first solve with a tangent.
+ * at the first solve with a tangent. With Factorisation reuse, a tangent is first solved
+ * by GMRES preconditioned with the factors of an earlier one, and factorised only when
+ * that does not converge within the entry's iterations: from one Newton iteration to the
+ * next most points move a little along their laws, and the tangent changes little.
  */
 class DirectTangentSolver : public TangentSolver
 {
 public:
-  explicit DirectTangentSolver(const std::string &amesos_solver);
+  DirectTangentSolver(const std::string &amesos_solver,
+                      unsigned int       reuse_iterations,
+                      double             reuse_tolerance);
 
   void
   initialize(const dealii::TrilinosWrappers::SparseMatrix &tangent) override;
@@ -84,12 +95,24 @@ private:
   bool
   factorise();
 
+  /// solution = the factorised tangent's inverse times rhs.
+  void
+  apply_factors(const VectorType &rhs, VectorType &solution);
+
+  /// GMRES on the current tangent, preconditioned by the factors: did it converge?
+  bool
+  solve_with_earlier_factors(const VectorType &rhs, VectorType &solution);
+
   std::string                                   solver_name;
+  unsigned int                                  reuse_iterations;
+  double                                        reuse_tolerance;
   const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
   Epetra_LinearProblem                          problem;
   std::unique_ptr<Amesos_BaseSolver>            amesos;
-  /// The matrix whose pattern was analysed, and whether the factors are of its values now.
+  /// The matrix whose pattern was analysed, whether it holds factors (of some earlier
+  /// values), and whether they are of its values now.
   const Epetra_CrsMatrix *analysed        = nullptr;
+  bool                    factors_held    = false;
   bool                    factors_current = false;
 };
 
