@@ -13,11 +13,11 @@ to 0.5 mm of platen travel, three quarters of the way to its peak, twice:
   GMRES does not converge in 20 iterations, and the fallback (factorise that tangent)
   runs too (measured: 12 factorisations and 153 solves on earlier factors, against 130).
 The run with reuse must give the first's history.csv: the same rows, every column (the
-wall time aside) within TOLERANCE of its largest value (measured: 2.5e-13). The solves with reuse meet
-Iterative tolerance (1e-10 of the right-hand side), and Newton's residual tolerance decides
-convergence in both; so two runs differ by what that tolerance leaves of a converged state,
-amplified by the tangent's conditioning: 100 times the prm's Residual tolerance (1e-10), as
-in mpi_equals_serial.
+wall time aside) within TOLERANCE of its largest value (measured: 2.5e-13). The solves with
+reuse meet Iterative tolerance (1e-10 of the right-hand side), and Newton's residual
+tolerance decides convergence in both; so two runs differ by what that tolerance leaves of a
+converged state, amplified by the tangent's conditioning: 100 times the prm's Residual
+tolerance (1e-10), as in mpi_equals_serial.
 
 Cost: about 6 s a run alone (MUMPS on OpenBLAS's two threads).
 """
